@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(grainsweep VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Portable baseline: any x86-64 CPU since ~2015 (AVX2, FMA). Native tuning is opt-in, because a
+# binary tuned for the build host may not run, or give other last bits, elsewhere.
+option(GRAINSWEEP_NATIVE "Tune for the build machine (-march=native)" OFF)
+option(GRAINSWEEP_BUILD_TESTS "Build the test suite" ON)
+option(GRAINSWEEP_BUILD_BENCHMARKS "Build the benchmarks" ON)
+if(GRAINSWEEP_NATIVE)
+  set(GRAINSWEEP_ARCH_FLAGS -march=native)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(GRAINSWEEP_ARCH_FLAGS -march=x86-64-v3)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+# Every grainsweep target gets the same warnings and architecture flags.
+add_library(grainsweep_options INTERFACE)
+target_compile_options(grainsweep_options INTERFACE -Wall -Wextra ${GRAINSWEEP_ARCH_FLAGS})
+target_include_directories(grainsweep_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
+
+add_subdirectory(src)
+
+if(GRAINSWEEP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(GRAINSWEEP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

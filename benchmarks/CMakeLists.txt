@@ -1,0 +1,5 @@
+foreach(bench analysis dem)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt)
+    add_subdirectory(${bench})
+  endif()
+endforeach()

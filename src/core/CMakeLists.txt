@@ -1,0 +1,2 @@
+add_library(grainsweep_core INTERFACE)
+target_link_libraries(grainsweep_core INTERFACE grainsweep_options Eigen3::Eigen)

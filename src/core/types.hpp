@@ -1,0 +1,13 @@
+#pragma once
+// Basic numeric types. All quantities are SI (m, kg, s, N, Pa, rad) unless a name says otherwise.
+
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace gs {
+
+using Real = double;
+using Vec3 = Eigen::Matrix<Real, 3, 1>;
+using Index = std::int32_t;  // particle and contact indices; 2^31 particles is far beyond scope
+
+}  // namespace gs
