@@ -13,7 +13,8 @@ function(grainsweep_add_test)
 endfunction()
 
 foreach(dir unit/analysis unit/dem unit/io unit/protocols unit/pipeline validation)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND
+     (GRAINSWEEP_WITH_ANALYSIS OR NOT dir STREQUAL "unit/analysis"))
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -2,6 +2,7 @@
 // Basic numeric types. All quantities are SI (m, kg, s, N, Pa, rad) unless a name says otherwise.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
 #include <cstdint>
 
 namespace gs {

@@ -1,0 +1,30 @@
+// grainsweep: DEM campaigns on confined granular packings driven by acoustic vibration.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "cli/scene_command.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"grainsweep: fast DEM of confined granular packings under acoustic drive"};
+  app.require_subcommand(1);
+  gs::cli::add_scene_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const gs::InputError& e) {
+    std::fprintf(stderr, "grainsweep: input error: %s\n", e.what());
+    return 2;
+  } catch (const gs::NumericalError& e) {
+    std::fprintf(stderr, "grainsweep: numerical error: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "grainsweep: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

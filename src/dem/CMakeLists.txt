@@ -1,0 +1,11 @@
+add_library(grainsweep_dem STATIC
+  build/random_packing.cpp
+  contact/contact_model.cpp
+  neighbor/cell_grid.cpp
+  neighbor/neighbor_list.cpp
+  observe/observables.cpp
+  stepper.cpp
+  walls/motion_law.cpp
+  walls/wall_motion.cpp
+)
+target_link_libraries(grainsweep_dem PUBLIC grainsweep_core TBB::tbb)

@@ -1,0 +1,109 @@
+#include "dem/observe/observables.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "dem/contact/hertz_normal.hpp"
+#include "dem/contact/mixing.hpp"
+#include "dem/walls/wall_motion.hpp"
+
+namespace gs::dem {
+
+EnergyBreakdown energy(const DemState& s) {
+  const Particles& p = s.particles;
+  const ContactConstants c = make_contact_constants(s.material);
+  EnergyBreakdown e;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    e.translational += 0.5 * p.mass[k] * p.velocity[k].squaredNorm();
+    e.rotational += 0.5 / p.inv_inertia[k] * p.angular_velocity[k].squaredNorm();
+  }
+  auto add_contact = [&](Real r_eff, Real overlap, const Vec3& xi) {
+    e.normal_elastic += hertz_energy(c.effective_youngs, r_eff, overlap);
+    const Real k_t = 8.0 * c.effective_shear * std::sqrt(r_eff * overlap);
+    e.tangential_elastic += 0.5 * k_t * xi.squaredNorm();
+  };
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const Index i = s.pairs.i[k], j = s.pairs.j[k];
+    const Real overlap =
+        p.radius[i] + p.radius[j] - s.box.minimum_image(p.position[i] - p.position[j]).norm();
+    if (overlap > 0)
+      add_contact(effective_radius(p.radius[i], p.radius[j]), overlap,
+                  s.pairs.tangential_displacement[k]);
+  }
+  for (int side = 0; side < 2; ++side)
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Real overlap =
+          p.radius[k] - inward_normal_y(side) * (p.position[k].y() - s.walls[side].y);
+      if (overlap > 0 && !s.wall_contacts.tangential_displacement[side].empty())
+        add_contact(p.radius[k], overlap, s.wall_contacts.tangential_displacement[side][k]);
+    }
+  return e;
+}
+
+BeadSelection beads_in_layer(const DemState& s, Real y_low, Real y_high) {
+  return [&s, y_low, y_high](std::size_t k) {
+    const Real y = s.particles.position[k].y();
+    return y >= y_low && y < y_high;
+  };
+}
+
+ContactCounts count_contacts(const DemState& s, const BeadSelection& select) {
+  const std::size_t n = s.particles.size();
+  std::vector<char> selected(n, 1);
+  if (select)
+    for (std::size_t k = 0; k < n; ++k) selected[k] = select(k) ? 1 : 0;
+  std::vector<Index> per_bead(n, 0);
+  ContactCounts out;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    if (s.pairs.status[k] == ContactStatus::open) continue;
+    const Index i = s.pairs.i[k], j = s.pairs.j[k];
+    ++per_bead[i];
+    ++per_bead[j];
+    if (!selected[i] && !selected[j]) continue;
+    ++out.pair_contacts;
+    if (s.pairs.status[k] == ContactStatus::slipping) ++out.pair_slipping;
+    out.contact_ends += selected[i] + selected[j];
+  }
+  Index ends_non_rattler = 0, non_rattlers = 0;
+  std::vector<Index> wall_per_bead(n, 0);
+  for (int side = 0; side < 2; ++side) {
+    if (s.wall_contacts.status[side].size() != n) continue;
+    for (std::size_t k = 0; k < n; ++k) {
+      const ContactStatus st = s.wall_contacts.status[side][k];
+      if (st == ContactStatus::open) continue;
+      ++wall_per_bead[k];
+      if (!selected[k]) continue;
+      ++out.wall_contacts;
+      if (st == ContactStatus::slipping) ++out.wall_slipping;
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!selected[k]) continue;
+    ++out.beads;
+    if (per_bead[k] + wall_per_bead[k] < 2) {
+      ++out.rattlers;
+    } else {
+      ++non_rattlers;
+      ends_non_rattler += per_bead[k];
+    }
+  }
+  out.coordination_without_rattlers = non_rattlers ? Real(ends_non_rattler) / non_rattlers : 0;
+  return out;
+}
+
+Real packing_fraction(const DemState& s) {
+  Real solid = 0;
+  for (Real r : s.particles.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return solid / (s.box.area() * (s.walls[1].y - s.walls[0].y));
+}
+
+WallStresses wall_stresses(const DemState& s) {
+  WallStresses w;
+  for (int side = 0; side < 2; ++side) {
+    w.normal[side] = wall_normal_stress(s.walls[side], side, s.box);
+    w.shear[side] = wall_shear_stress(s.walls[side], s.box);
+  }
+  return w;
+}
+
+}  // namespace gs::dem

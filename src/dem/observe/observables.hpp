@@ -1,0 +1,63 @@
+#pragma once
+// Observables computed on request from a DemState (never inside the step). All sums run in slot
+// order, so they are bitwise reproducible.
+
+#include <functional>
+
+#include "dem/state/dem_state.hpp"
+
+namespace gs::dem {
+
+struct EnergyBreakdown {
+  Real translational = 0;       ///< sum 1/2 m v^2 [J]
+  Real rotational = 0;          ///< sum 1/2 I w^2 [J]
+  Real normal_elastic = 0;      ///< Hertz energy 8/15 Y* sqrt(R*) delta^(5/2), beads and walls [J]
+  Real tangential_elastic = 0;  ///< tangential springs 1/2 k_t |xi|^2 [J]
+  Real kinetic() const { return translational + rotational; }
+  Real total() const { return translational + rotational + normal_elastic + tangential_elastic; }
+};
+
+EnergyBreakdown energy(const DemState& state);
+
+/// Selects beads by slot; an empty function selects all.
+using BeadSelection = std::function<bool(std::size_t)>;
+
+/// Beads whose centre lies in [y_low, y_high).
+BeadSelection beads_in_layer(const DemState& state, Real y_low, Real y_high);
+
+struct ContactCounts {
+  Index beads = 0;          ///< selected beads
+  Index pair_contacts = 0;  ///< bead-bead contacts touching a selected bead
+  Index pair_slipping = 0;  ///< of which at the Coulomb limit
+  Index wall_contacts = 0;  ///< bead-wall contacts of selected beads
+  Index wall_slipping = 0;
+  Index contact_ends = 0;  ///< bead-bead contact ends on selected beads (2 per inner contact)
+  Index rattlers = 0;      ///< selected beads with fewer than 2 contacts (walls included)
+
+  /// Mean bead-bead contacts per selected bead (walls excluded).
+  Real coordination() const { return beads ? Real(contact_ends) / beads : 0; }
+  /// Same, counting wall contacts too.
+  Real coordination_with_walls() const {
+    return beads ? Real(contact_ends + wall_contacts) / beads : 0;
+  }
+  /// Mean bead-bead contacts per bead over the non-rattlers (beads with >= 2 contacts).
+  Real coordination_without_rattlers = 0;
+  /// Slipping contacts over all contacts touching the selection (paper's SCR), walls excluded.
+  Real slipping_ratio() const { return pair_contacts ? Real(pair_slipping) / pair_contacts : 0; }
+};
+
+/// Counts contacts as of the last force evaluation. A bead-bead contact belongs to the selection
+/// when either of its beads is selected.
+ContactCounts count_contacts(const DemState& state, const BeadSelection& select = {});
+
+/// Solid volume of the beads over the volume between the walls [-].
+Real packing_fraction(const DemState& state);
+
+/// Normal (compressive positive) and shear stress on each wall [Pa].
+struct WallStresses {
+  Real normal[2];
+  Real shear[2];
+};
+WallStresses wall_stresses(const DemState& state);
+
+}  // namespace gs::dem

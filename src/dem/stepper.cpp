@@ -1,0 +1,297 @@
+#include "dem/stepper.hpp"
+
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/tick_count.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "dem/contact/air_damping.hpp"
+#include "dem/contact/contact_model.hpp"
+#include "dem/contact/mixing.hpp"
+#include "dem/integrate/velocity_verlet.hpp"
+#include "dem/neighbor/neighbor_list.hpp"
+#include "dem/walls/wall_motion.hpp"
+
+namespace gs::dem {
+
+namespace {
+
+constexpr std::size_t kBeadBlock = 512;   // beads per task in the bead passes (fixed: see header)
+constexpr std::size_t kPairGrain = 2048;  // pairs per task; any value gives identical results
+
+std::size_t block_count(std::size_t n) {
+  return (n + kBeadBlock - 1) / kBeadBlock;
+}
+
+template <class F>
+void for_each_block(std::size_t n, F&& body) {
+  tbb::parallel_for(std::size_t(0), block_count(n), [&](std::size_t b) {
+    body(b, b * kBeadBlock, std::min(n, (b + 1) * kBeadBlock));
+  });
+}
+
+class ScopedTimer {
+ public:
+  ScopedTimer(bool on, double& sink) : on_(on), sink_(sink) {
+    if (on_) start_ = tbb::tick_count::now();
+  }
+  ~ScopedTimer() {
+    if (on_) sink_ += (tbb::tick_count::now() - start_).seconds();
+  }
+
+ private:
+  bool on_;
+  double& sink_;
+  tbb::tick_count start_;
+};
+
+}  // namespace
+
+Stepper::Stepper(DemState& state, int threads)
+    : state_(state), threads_(std::max(1, threads)), arena_(threads_) {}
+
+void Stepper::prepare() {
+  DemState& s = state_;
+  const std::size_t n = s.particles.size();
+  if (s.settings.dt <= 0 || !std::isfinite(s.settings.dt))
+    throw InputError(msg("dt = ", s.settings.dt, " s: the time step must be positive and finite"));
+  if (s.settings.skin <= 0)
+    throw InputError(msg("skin = ", s.settings.skin, " m: the Verlet skin must be positive"));
+  check_box_fits(s);
+  if (s.wall_contacts.status[0].size() != n) s.wall_contacts.resize(n);
+  const std::size_t blocks = block_count(n);
+  for (int w = 0; w < 2; ++w) {
+    block_wall_force_[w].assign(blocks, Vec3::Zero());
+    block_wall_contacts_[w].assign(blocks, 0);
+  }
+  block_max_displacement_sq_.assign(blocks, 0);
+  if (!s.list_valid || s.position_at_build.size() != n) build_neighbor_list(s);
+}
+
+void Stepper::evaluate_forces() {
+  const ModelVariant model = select_model(make_contact_constants(state_.material));
+  arena_.execute([&] {
+    prepare();
+    std::visit(
+        [&](auto m) {
+          // History must not advance in an evaluation that takes no time step.
+          const auto pair_history = state_.pairs.tangential_displacement;
+          const WallContacts wall_history = state_.wall_contacts;
+          compute_forces<decltype(m)>(false);
+          state_.pairs.tangential_displacement = pair_history;
+          state_.wall_contacts = wall_history;
+        },
+        model);
+  });
+  for (int w = 0; w < 2; ++w) update_servo(state_.walls[w], w, state_.box, state_.settings.dt);
+  state_.forces_valid = true;
+}
+
+std::int64_t Stepper::run(std::int64_t steps, const std::atomic<bool>* stop) {
+  if (!state_.forces_valid) evaluate_forces();
+  const ModelVariant model = select_model(make_contact_constants(state_.material));
+  return arena_.execute([&] {
+    prepare();
+    return std::visit([&](auto m) { return run_model<decltype(m)>(steps, stop); }, model);
+  });
+}
+
+template <class Model>
+std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* stop) {
+  DemState& s = state_;
+  Particles& p = s.particles;
+  const std::size_t n = p.size();
+  const Real dt = s.settings.dt;
+  const Real half_skin_sq = 0.25 * s.settings.skin * s.settings.skin;
+  std::int64_t done = 0;
+  for (; done < steps; ++done) {
+    if (stop && stop->load(std::memory_order_relaxed)) break;
+    {
+      ScopedTimer timer(timing_, timers_.integrate);
+      for (int w = 0; w < 2; ++w) advance_wall(s.walls[w], s.time, dt);
+      for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
+        Real max_sq = 0;
+        for (std::size_t k = begin; k < end; ++k) {
+          half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
+                              p.torque[k], p.inv_mass[k], p.inv_inertia[k], dt);
+          max_sq = std::max(max_sq, (p.position[k] - s.position_at_build[k]).squaredNorm());
+        }
+        block_max_displacement_sq_[b] = max_sq;
+      });
+    }
+    const Real max_sq =
+        *std::max_element(block_max_displacement_sq_.begin(), block_max_displacement_sq_.end());
+    if (max_sq > half_skin_sq) {
+      ScopedTimer timer(timing_, timers_.neighbor);
+      build_neighbor_list(s);
+    }
+    compute_forces<Model>(true);
+    for (int w = 0; w < 2; ++w) update_servo(s.walls[w], w, s.box, dt);
+    s.time += dt;
+    ++s.step;
+  }
+  return done;
+}
+
+template <class Model>
+void Stepper::compute_forces(bool second_half_kick) {
+  DemState& s = state_;
+  Particles& p = s.particles;
+  PairContacts& pairs = s.pairs;
+  const std::size_t n = p.size();
+  const ContactConstants c = make_contact_constants(s.material);
+  const Real dt = s.settings.dt;
+  const Real overlap_limit = s.settings.overlap_limit;
+
+  {
+    ScopedTimer timer(timing_, timers_.pair_forces);
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, pairs.size(), kPairGrain), [&](const auto& range) {
+          for (std::size_t k = range.begin(); k != range.end(); ++k) {
+            const Index i = pairs.i[k], j = pairs.j[k];
+            const Vec3 d = s.box.minimum_image(p.position[i] - p.position[j]);
+            const Real ri = p.radius[i], rj = p.radius[j];
+            const Real r_sum = ri + rj;
+            const Real dist_sq = d.squaredNorm();
+            if (dist_sq >= r_sum * r_sum) {
+              if constexpr (Model::has_friction) pairs.tangential_displacement[k].setZero();
+              pairs.status[k] = ContactStatus::open;
+              pairs.force_on_i[k].setZero();
+              pairs.torque_on_i[k].setZero();
+              pairs.torque_on_j[k].setZero();
+              continue;
+            }
+            const Real dist = std::sqrt(dist_sq);
+            const Real overlap = r_sum - dist;
+            const Vec3 normal = d / dist;
+            const ContactResult r = evaluate_contact<Model>(
+                c, dt, normal, overlap, effective_radius(ri, rj),
+                effective_mass(p.mass[i], p.mass[j]), p.velocity[i] - p.velocity[j],
+                p.angular_velocity[i], p.angular_velocity[j], ri - 0.5 * overlap,
+                rj - 0.5 * overlap, effective_radius(ri, rj), pairs.tangential_displacement[k]);
+            pairs.status[k] = r.status;
+            pairs.force_on_i[k] = r.force;
+            pairs.torque_on_i[k] = r.torque_i;
+            pairs.torque_on_j[k] = r.torque_j;
+            if (overlap > overlap_limit * std::min(ri, rj))
+              fault_.store(true, std::memory_order_relaxed);
+          }
+        });
+  }
+
+  ScopedTimer timer(timing_, timers_.bead_pass);
+  const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
+                                 Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
+  for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
+    Index wall_contacts[2] = {0, 0};
+    for (std::size_t k = begin; k < end; ++k) {
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      for (Index e = pairs.first_of[k]; e < pairs.first_of[k + 1]; ++e) {
+        f += pairs.force_on_i[e];
+        t += pairs.torque_on_i[e];
+      }
+      for (Index e = pairs.as_j_start[k]; e < pairs.as_j_start[k + 1]; ++e) {
+        const Index pair = pairs.as_j[e];
+        f -= pairs.force_on_i[pair];
+        t += pairs.torque_on_j[pair];
+      }
+      const Real r = p.radius[k];
+      for (int side = 0; side < 2; ++side) {
+        const Real n_y = inward_normal_y(side);
+        const Real overlap = r - n_y * (p.position[k].y() - s.walls[side].y);
+        Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
+        if (overlap > 0) {
+          const Real lever = r - 0.5 * overlap;
+          const ContactResult res = evaluate_contact<Model>(
+              c, dt, Vec3(0, n_y, 0), overlap, r, p.mass[k], p.velocity[k] - wall_velocity[side],
+              p.angular_velocity[k], Vec3::Zero(), lever, 0.0, lever, xi);
+          f += res.force;
+          t += res.torque_i;
+          wall_force[side] -= res.force;
+          ++wall_contacts[side];
+          s.wall_contacts.status[side][k] = res.status;
+          if (overlap > overlap_limit * r) fault_.store(true, std::memory_order_relaxed);
+        } else {
+          if constexpr (Model::has_friction) xi.setZero();
+          s.wall_contacts.status[side][k] = ContactStatus::open;
+        }
+      }
+      f += air_damping_force(c.air_damping, p.velocity[k]);
+      f += p.mass[k] * s.settings.gravity;
+      p.force[k] = f;
+      p.torque[k] = t;
+      if (second_half_kick)
+        half_kick(p.velocity[k], p.angular_velocity[k], f, t, p.inv_mass[k], p.inv_inertia[k], dt);
+      const Real y = p.position[k].y();
+      const bool finite = p.position[k].allFinite() && p.velocity[k].allFinite() &&
+                          p.angular_velocity[k].allFinite();
+      if (!finite || y < s.walls[0].y || y > s.walls[1].y)
+        fault_.store(true, std::memory_order_relaxed);
+    }
+    for (int side = 0; side < 2; ++side) {
+      block_wall_force_[side][b] = wall_force[side];
+      block_wall_contacts_[side][b] = wall_contacts[side];
+    }
+  });
+  for (int side = 0; side < 2; ++side) {
+    Vec3 total = Vec3::Zero();
+    Index contacts = 0;
+    for (std::size_t b = 0; b < block_count(n); ++b) {
+      total += block_wall_force_[side][b];
+      contacts += block_wall_contacts_[side][b];
+    }
+    s.walls[side].force = total;
+    s.walls[side].contacts = contacts;
+  }
+  if (fault_.exchange(false)) raise_numerical_error();
+}
+
+void Stepper::raise_numerical_error() const {
+  const DemState& s = state_;
+  const Particles& p = s.particles;
+  const std::string where = msg("step ", s.step + 1, " (t = ", s.time + s.settings.dt, " s): ");
+  auto bead = [&](std::size_t k) { return msg("bead ", k, " (id ", p.id[k], ")"); };
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::pair<const char*, const Vec3*> fields[] = {
+        {"position", &p.position[k]},
+        {"velocity", &p.velocity[k]},
+        {"angular_velocity", &p.angular_velocity[k]},
+        {"force", &p.force[k]}};
+    for (const auto& [name, value] : fields)
+      if (!value->allFinite())
+        throw NumericalError(msg(where, bead(k), ": ", name, " is not finite (", value->x(), ", ",
+                                 value->y(), ", ", value->z(), ")"));
+    const Real y = p.position[k].y();
+    if (y < s.walls[0].y)
+      throw NumericalError(msg(where, bead(k), ": position.y = ", y,
+                               " m is below the bottom wall at y = ", s.walls[0].y, " m"));
+    if (y > s.walls[1].y)
+      throw NumericalError(msg(where, bead(k), ": position.y = ", y,
+                               " m is above the top wall at y = ", s.walls[1].y, " m"));
+    for (int side = 0; side < 2; ++side) {
+      const Real overlap = p.radius[k] - inward_normal_y(side) * (y - s.walls[side].y);
+      if (overlap > s.settings.overlap_limit * p.radius[k])
+        throw NumericalError(msg(where, bead(k), ": overlap with the ",
+                                 side == 0 ? "bottom" : "top", " wall is ", overlap,
+                                 " m = ", overlap / p.radius[k], " of its radius, above the limit ",
+                                 s.settings.overlap_limit, " (settings.overlap_limit)"));
+    }
+  }
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const Index i = s.pairs.i[k], j = s.pairs.j[k];
+    const Real overlap =
+        p.radius[i] + p.radius[j] - s.box.minimum_image(p.position[i] - p.position[j]).norm();
+    const Real r_min = std::min(p.radius[i], p.radius[j]);
+    if (overlap > s.settings.overlap_limit * r_min)
+      throw NumericalError(msg(where, bead(i), ": overlap with ", bead(j), " is ", overlap,
+                               " m = ", overlap / r_min, " of the smaller radius, above the limit ",
+                               s.settings.overlap_limit,
+                               " (settings.overlap_limit); the time step may be too large"));
+  }
+  throw NumericalError(msg(where, "numerical fault flagged but not found on rescan"));
+}
+
+}  // namespace gs::dem

@@ -1,0 +1,60 @@
+#pragma once
+// The shared DEM stepper: every protocol advances its DemState through this one class.
+
+#include <oneapi/tbb/task_arena.h>
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "dem/state/dem_state.hpp"
+
+namespace gs::dem {
+
+/// Wall-clock split of the stepper's work, accumulated over its lifetime [s].
+struct StepperTimers {
+  double integrate = 0, neighbor = 0, pair_forces = 0, bead_pass = 0;
+};
+
+class Stepper {
+ public:
+  /// threads: worker threads of this stepper's arena (>= 1). Results do not depend on it.
+  Stepper(DemState& state, int threads = 1);
+
+  /// Advances `steps` steps (fewer if *stop becomes true, checked at step boundaries); returns
+  /// the steps taken. The contact model is chosen here, once, from the current material, so a
+  /// material changed between calls takes effect at the next call. Throws NumericalError naming
+  /// the step, the bead and the quantity when the state becomes invalid.
+  std::int64_t run(std::int64_t steps, const std::atomic<bool>* stop = nullptr);
+
+  /// Evaluates the forces of the current state without advancing time or contact history
+  /// (what velocity Verlet needs before its first step).
+  void evaluate_forces();
+
+  DemState& state() { return state_; }
+  const DemState& state() const { return state_; }
+  int threads() const { return threads_; }
+  void set_timing(bool on) { timing_ = on; }
+  const StepperTimers& timers() const { return timers_; }
+
+ private:
+  template <class Model>
+  std::int64_t run_model(std::int64_t steps, const std::atomic<bool>* stop);
+  template <class Model>
+  void compute_forces(bool second_half_kick);
+  void prepare();
+  void raise_numerical_error() const;
+
+  DemState& state_;
+  int threads_;
+  tbb::task_arena arena_;
+  bool timing_ = false;
+  StepperTimers timers_;
+  // Per-block partial results, reduced in block order (deterministic for any thread count).
+  std::vector<Vec3> block_wall_force_[2];
+  std::vector<Index> block_wall_contacts_[2];
+  std::vector<Real> block_max_displacement_sq_;
+  std::atomic<bool> fault_{false};
+};
+
+}  // namespace gs::dem

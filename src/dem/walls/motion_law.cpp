@@ -1,0 +1,48 @@
+#include "dem/walls/motion_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gs::dem {
+
+namespace {
+
+Real ramp_position(const RampLaw& r, Real t) {
+  if (r.times.empty()) return 0;
+  if (t <= r.times.front()) return r.positions.front();
+  if (t >= r.times.back()) return r.positions.back();
+  const auto hi = std::upper_bound(r.times.begin(), r.times.end(), t);
+  const std::size_t k = static_cast<std::size_t>(hi - r.times.begin());
+  const Real s = (t - r.times[k - 1]) / (r.times[k] - r.times[k - 1]);
+  return r.positions[k - 1] + s * (r.positions[k] - r.positions[k - 1]);
+}
+
+Real triangle_displacement(const TriangleLaw& tr, Real t) {
+  const Real tau = t - tr.t0, T = tr.leg_time, v = tr.velocity;
+  if (tau <= 0) return 0;
+  if (tau <= T) return v * tau;
+  if (tau <= 3 * T) return v * (2 * T - tau);
+  if (tau <= 4 * T) return v * (tau - 4 * T);
+  return 0;
+}
+
+}  // namespace
+
+Real prescribed_position(const MotionLaw& law, Real t, Real current) {
+  struct Visitor {
+    Real t, current;
+    Real operator()(const FixedLaw&) const { return current; }
+    Real operator()(const ServoLaw&) const { return current; }
+    Real operator()(const ConstantVelocityLaw& c) const {
+      return c.start + c.velocity * (t - c.t0);
+    }
+    Real operator()(const RampLaw& r) const { return ramp_position(r, t); }
+    Real operator()(const SineLaw& s) const {
+      return s.base + s.amplitude * std::sin(s.omega * (t - s.t0) + s.phase);
+    }
+    Real operator()(const TriangleLaw& tr) const { return tr.start + triangle_displacement(tr, t); }
+  };
+  return std::visit(Visitor{t, current}, law);
+}
+
+}  // namespace gs::dem

@@ -1,0 +1,58 @@
+#pragma once
+// CSV output with a header row and SI units in the column names. The file is written under a
+// temporary name and renamed into place by close(), so a reader never sees a half-written file
+// under the final name.
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "dem/state/dem_state.hpp"
+
+namespace gs::io {
+
+class CsvWriter {
+ public:
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvWriter();  ///< closes (and renames) if close() was not called
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  template <class... Values>
+  void row(const Values&... values) {
+    bool first = true;
+    ((out_ << (first ? "" : ",") << values, first = false), ...);
+    out_ << '\n';
+  }
+  void close();
+
+ private:
+  std::string path_, temporary_;
+  std::ofstream out_;
+  bool closed_ = false;
+};
+
+/// particles.csv: step, time_s, id, radius_m, x_m..z_m, vx_m_s.., wx_rad_s..
+class ParticleCsv {
+ public:
+  explicit ParticleCsv(const std::string& path);
+  void write(const dem::DemState& state);
+  void close() { csv_.close(); }
+
+ private:
+  CsvWriter csv_;
+};
+
+/// walls.csv: step, time_s, wall, y_m, x_m, vy_m_s, vx_m_s, fx_N, fy_N, fz_N, normal_stress_Pa,
+/// shear_stress_Pa, contacts
+class WallCsv {
+ public:
+  explicit WallCsv(const std::string& path);
+  void write(const dem::DemState& state);
+  void close() { csv_.close(); }
+
+ private:
+  CsvWriter csv_;
+};
+
+}  // namespace gs::io
