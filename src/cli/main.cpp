@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli/bench_command.hpp"
 #include "cli/scene_command.hpp"
 #include "core/error.hpp"
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   CLI::App app{"grainsweep: fast DEM of confined granular packings under acoustic drive"};
   app.require_subcommand(1);
   gs::cli::add_scene_command(app);
+  gs::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,185 @@
+#include "cli/bench_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "dem/build/random_packing.hpp"
+#include "dem/observe/observables.hpp"
+#include "dem/stepper.hpp"
+#include "io/lammps_data.hpp"
+#include "io/scene_json.hpp"
+#include "io/scene_writer.hpp"
+
+namespace gs::cli {
+
+namespace {
+
+struct PrepareOptions {
+  std::int64_t beads = 4100;
+  double stress = 7e5;
+  double lx = 1e-2;
+  std::uint64_t seed = 1;
+  int threads = 2;
+  std::string out = "data/bench/packed_4100.json";
+};
+
+/// Builds the benchmark's dense packing: random insertion at a packing fraction of 0.3, then a
+/// servo compaction of the top wall to the target stress with a strong air damping (gamma = 5e-5
+/// kg/s, a relaxation time of a few ms) that removes the kinetic energy the compaction injects,
+/// and a final stretch at the paper's air damping. The result is written with walls fixed.
+int prepare(const PrepareOptions& o) {
+  dem::DemState s;
+  s.box = dem::PeriodicBox(o.lx, o.lx);
+  dem::RandomPackingSpec spec;
+  spec.count = o.beads;
+  spec.seed = o.seed;
+  const double n_small = double(dem::small_bead_count(spec));
+  const double solid = 4.0 / 3.0 * std::numbers::pi *
+                       (n_small * std::pow(spec.radius_small, 3) +
+                        (o.beads - n_small) * std::pow(spec.radius_large, 3));
+  spec.y_low = 0;
+  spec.y_high = solid / (s.box.area() * 0.3);
+  s.walls[0].y = 0;
+  s.walls[1].y = spec.y_high;
+  const dem::RandomPackingReport report = dem::insert_random_packing(s, spec);
+  std::printf("inserted %lld small + %lld large beads, packing fraction %.4f, height %.4e m\n",
+              static_cast<long long>(report.small), static_cast<long long>(report.large),
+              report.packing_fraction, spec.y_high);
+  dem::ServoLaw servo;
+  servo.target_stress = o.stress;
+  servo.max_speed = 2.0;
+  servo.gain_p = 0.1;
+  s.walls[1].normal_law = servo;
+  const double paper_air_damping = s.material.air_damping;
+  s.material.air_damping = 5e-5;
+  dem::Stepper stepper(s, o.threads);
+  const auto t0 = std::chrono::steady_clock::now();
+  int settled = 0;
+  for (int chunk = 0; chunk < 400 && settled < 5; ++chunk) {
+    stepper.run(5000);
+    const dem::WallStresses w = dem::wall_stresses(s);
+    const double ke = dem::energy(s).translational / double(s.particles.size());
+    const double err = std::abs(w.normal[1] - o.stress) / o.stress;
+    const bool ok = err < 0.01 && std::abs(w.normal[0] - o.stress) / o.stress < 0.02;
+    settled = ok ? settled + 1 : 0;
+    if (chunk % 10 == 0 || settled)
+      std::printf("step %8lld  top %.4e Pa  bottom %.4e Pa  Z %.3f  phi %.4f  KE/bead %.3e J\n",
+                  static_cast<long long>(s.step), w.normal[1], w.normal[0],
+                  dem::count_contacts(s).coordination(), dem::packing_fraction(s), ke);
+  }
+  if (settled < 5) throw NumericalError("bench prepare: the packing did not settle at the target");
+  s.material.air_damping = paper_air_damping;
+  stepper.run(20000);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const dem::ContactCounts c = dem::count_contacts(s);
+  const dem::WallStresses w = dem::wall_stresses(s);
+  std::printf(
+      "prepared in %.1f s wall time, %lld steps: l_y %.5e m, top %.4e Pa, Z %.3f, phi %.4f\n",
+      seconds, static_cast<long long>(s.step), s.walls[1].y - s.walls[0].y, w.normal[1],
+      c.coordination(), dem::packing_fraction(s));
+  char description[256];
+  std::snprintf(description, sizeof description,
+                "benchmark packing: %lld paper beads compacted to %.0f Pa (seed %llu); Z = %.3f, "
+                "phi = %.4f; walls fixed",
+                static_cast<long long>(o.beads), o.stress, static_cast<unsigned long long>(o.seed),
+                c.coordination(), dem::packing_fraction(s));
+  io::write_json_file(o.out, io::scene_json(s, 2000, 1, description));
+  std::printf("wrote %s\n", o.out.c_str());
+  return 0;
+}
+
+struct RunOptions {
+  std::string scene = "data/bench/packed_4100.json";
+  std::int64_t steps = 2000;
+  std::int64_t warmup = 200;
+  int threads = 1;
+  std::string variant = "full";
+};
+
+void apply_variant(dem::Material& m, const std::string& variant) {
+  if (variant == "no-rolling") m.rolling_friction = 0;
+  if (variant == "frictionless") m.friction = 0, m.rolling_friction = 0;
+  if (variant == "no-damping") m.restitution = 1, m.air_damping = 0;
+}
+
+int run_bench(const RunOptions& o) {
+  io::Scene scene = io::load_scene(o.scene);
+  dem::DemState& s = scene.state;
+  apply_variant(s.material, o.variant);
+  dem::Stepper stepper(s, o.threads);
+  stepper.run(o.warmup);
+  const std::int64_t rebuilds0 = s.rebuild_count;
+  stepper.set_timing(true);
+  const auto t0 = std::chrono::steady_clock::now();
+  stepper.run(o.steps);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const dem::ContactCounts c = dem::count_contacts(s);
+  const double n = double(s.particles.size());
+  const double contacts = double(c.pair_contacts + c.wall_contacts);
+  const double pss = double(o.steps) * n / seconds;
+  const dem::StepperTimers& t = stepper.timers();
+  const double total = t.integrate + t.neighbor + t.pair_forces + t.bead_pass;
+  std::printf("variant=%s threads=%d beads=%.0f steps=%lld wall_s=%.4f\n", o.variant.c_str(),
+              o.threads, n, static_cast<long long>(o.steps), seconds);
+  std::printf(
+      "  contacts per bead %.3f (bead-bead %.3f, coordination %.3f), neighbour pairs per "
+      "bead %.3f, rebuilds per 1000 steps %.2f\n",
+      contacts / n, double(c.pair_contacts) / n, c.coordination(), double(s.pairs.size()) / n,
+      1000.0 * double(s.rebuild_count - rebuilds0) / o.steps);
+  std::printf(
+      "  time share: pair forces %.1f %%, bead pass (gather, walls, kick) %.1f %%, "
+      "integration %.1f %%, neighbour search %.1f %%\n",
+      100 * t.pair_forces / total, 100 * t.bead_pass / total, 100 * t.integrate / total,
+      100 * t.neighbor / total);
+  std::printf("  ns per contact-update %.2f, ns per neighbour pair %.2f\n",
+              1e9 * seconds / (double(o.steps) * contacts),
+              1e9 * seconds / (double(o.steps) * double(s.pairs.size())));
+  std::printf("particle_steps_per_s=%.4e\n", pss);
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+  CLI::App* bench = app.add_subcommand("bench", "Stepper benchmark on a dense packed scene");
+  bench->require_subcommand(1);
+
+  auto p = std::make_shared<PrepareOptions>();
+  CLI::App* prep = bench->add_subcommand("prepare", "Build and save the dense benchmark packing");
+  prep->add_option("--beads", p->beads, "Bead count")->capture_default_str();
+  prep->add_option("--stress", p->stress, "Confining stress [Pa]")->capture_default_str();
+  prep->add_option("--box", p->lx, "Box side lx = lz [m]")->capture_default_str();
+  prep->add_option("--seed", p->seed, "Insertion seed")->capture_default_str();
+  prep->add_option("--threads,-j", p->threads, "Threads")->capture_default_str();
+  prep->add_option("--out,-o", p->out, "Output scene JSON")->capture_default_str();
+  prep->callback([p] { prepare(*p); });
+
+  auto r = std::make_shared<RunOptions>();
+  CLI::App* run = bench->add_subcommand("run", "Time steady stepping of the packed scene");
+  run->add_option("--scene", r->scene, "Scene JSON")->capture_default_str();
+  run->add_option("--steps", r->steps, "Timed steps")->capture_default_str();
+  run->add_option("--warmup", r->warmup, "Untimed steps first")->capture_default_str();
+  run->add_option("--threads,-j", r->threads, "Threads")->capture_default_str();
+  run->add_option("--variant", r->variant, "Contact model variant")
+      ->check(CLI::IsMember({"full", "no-rolling", "frictionless", "no-damping"}))
+      ->capture_default_str();
+  run->callback([r] { run_bench(*r); });
+
+  auto scene = std::make_shared<std::string>("data/bench/packed_4100.json");
+  auto out = std::make_shared<std::string>("packed_4100.data");
+  CLI::App* exp = bench->add_subcommand("export-lammps", "Write the scene as a LIGGGHTS data file");
+  exp->add_option("--scene", *scene, "Scene JSON")->capture_default_str();
+  exp->add_option("--out,-o", *out, "Data file")->capture_default_str();
+  exp->callback([scene, out] {
+    io::write_lammps_data(*out, io::load_scene(*scene).state);
+    std::printf("wrote %s\n", out->c_str());
+  });
+}
+
+}  // namespace gs::cli

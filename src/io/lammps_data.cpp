@@ -1,0 +1,39 @@
+#include "io/lammps_data.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace gs::io {
+
+void write_lammps_data(const std::string& path, const dem::DemState& s) {
+  const std::string temporary = path + ".tmp";
+  std::ofstream out(temporary, std::ios::trunc);
+  if (!out) throw InputError(msg(temporary, ": cannot open for writing"));
+  out.precision(std::numeric_limits<double>::max_digits10);
+  const dem::Particles& p = s.particles;
+  out << "LIGGGHTS data file written by grainsweep (atom_style sphere, units si)\n\n";
+  out << p.size() << " atoms\n1 atom types\n\n";
+  out << 0.0 << ' ' << s.box.lx() << " xlo xhi\n";
+  out << s.walls[0].y << ' ' << s.walls[1].y << " ylo yhi\n";
+  out << 0.0 << ' ' << s.box.lz() << " zlo zhi\n\nAtoms\n\n";
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec3& x = p.position[k];
+    const double volume = 4.0 / 3.0 * 3.14159265358979323846 * std::pow(p.radius[k], 3);
+    out << k + 1 << " 1 " << 2 * p.radius[k] << ' ' << p.mass[k] / volume << ' ' << x.x() << ' '
+        << x.y() << ' ' << x.z() << '\n';
+  }
+  out << "\nVelocities\n\n";
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec3 &v = p.velocity[k], &w = p.angular_velocity[k];
+    out << k + 1 << ' ' << v.x() << ' ' << v.y() << ' ' << v.z() << ' ' << w.x() << ' ' << w.y()
+        << ' ' << w.z() << '\n';
+  }
+  out.close();
+  if (!out || std::rename(temporary.c_str(), path.c_str()) != 0)
+    throw InputError(msg(path, ": could not finish writing"));
+}
+
+}  // namespace gs::io

@@ -1,0 +1,59 @@
+#include "io/scene_writer.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.hpp"
+
+namespace gs::io {
+
+namespace {
+Json vec(const Vec3& v) {
+  return Json::array({v.x(), v.y(), v.z()});
+}
+}  // namespace
+
+Json scene_json(const dem::DemState& s, std::int64_t steps, int threads,
+                const std::string& description) {
+  const dem::Material& m = s.material;
+  Json doc;
+  doc["description"] = description;
+  doc["material"] = {{"youngs_modulus", m.youngs_modulus},
+                     {"poisson_ratio", m.poisson_ratio},
+                     {"density", m.density},
+                     {"friction", m.friction},
+                     {"rolling_friction", m.rolling_friction},
+                     {"restitution", m.restitution},
+                     {"air_damping", m.air_damping}};
+  doc["box"] = {{"lx", s.box.lx()}, {"lz", s.box.lz()}};
+  doc["walls"] = {{"bottom", {{"y", s.walls[0].y}}}, {"top", {{"y", s.walls[1].y}}}};
+  doc["dt"] = s.settings.dt;
+  doc["skin"] = s.settings.skin;
+  doc["overlap_limit"] = s.settings.overlap_limit;
+  doc["steps"] = steps;
+  doc["threads"] = threads;
+  Json list = Json::array();
+  const dem::Particles& p = s.particles;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    list.push_back({{"id", p.id[k]},
+                    {"radius", p.radius[k]},
+                    {"position", vec(p.position[k])},
+                    {"velocity", vec(p.velocity[k])},
+                    {"angular_velocity", vec(p.angular_velocity[k])}});
+  doc["particles"] = std::move(list);
+  return doc;
+}
+
+void write_json_file(const std::string& path, const Json& document) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    if (!out) throw InputError(msg(temporary, ": cannot open for writing"));
+    out << document.dump(1) << '\n';
+    if (!out) throw InputError(msg(temporary, ": write failed"));
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    throw InputError(msg(path, ": could not rename the finished file into place"));
+}
+
+}  // namespace gs::io
