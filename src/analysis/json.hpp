@@ -1,0 +1,42 @@
+#pragma once
+// JSON form of every analysis result (nlohmann::json, found by ADL: `nlohmann::json j = fit;`),
+// so that the workflow engine can cache results. Non-finite numbers and empty optionals are
+// written as null; enums as lower-case strings.
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/hertz_scaling.hpp"
+#include "analysis/local_strain.hpp"
+#include "analysis/mode_tracking.hpp"
+#include "analysis/moduli.hpp"
+#include "analysis/peaks.hpp"
+#include "analysis/power_law.hpp"
+#include "analysis/sine_fit.hpp"
+#include "analysis/softening.hpp"
+#include "analysis/sound_speed.hpp"
+#include "analysis/spectrum.hpp"
+#include "analysis/table.hpp"
+
+namespace gs::analysis {
+
+void to_json(nlohmann::json& j, const Table& t);
+void to_json(nlohmann::json& j, const SineFit& f);
+void to_json(nlohmann::json& j, const OscillationFit& f);
+void to_json(nlohmann::json& j, const ModeShape& m);
+void to_json(nlohmann::json& j, const Spectrum& s);
+void to_json(nlohmann::json& j, const Peak& p);
+void to_json(nlohmann::json& j, const PeakSearch& s);
+void to_json(nlohmann::json& j, ModeFate f);
+void to_json(nlohmann::json& j, const TrackedMode& m);
+void to_json(nlohmann::json& j, const ModeTracking& t);
+void to_json(nlohmann::json& j, const SofteningOnset& s);
+void to_json(nlohmann::json& j, const ResonanceCurve& c);
+void to_json(nlohmann::json& j, const HertzCollapse& h);
+void to_json(nlohmann::json& j, const CycleFit& f);
+void to_json(nlohmann::json& j, CompressionRelation r);
+void to_json(nlohmann::json& j, const ElasticModuli& m);
+void to_json(nlohmann::json& j, const PowerLawFit& f);
+void to_json(nlohmann::json& j, DensityKind k);
+void to_json(nlohmann::json& j, const SoundSpeed& s);
+
+}  // namespace gs::analysis

@@ -1,0 +1,135 @@
+#include "analysis/moduli.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "analysis/checks.hpp"
+#include "core/error.hpp"
+
+namespace gs::analysis {
+namespace {
+
+struct Line {
+  double slope, intercept, slope_var, r2;
+};
+
+/// Least squares on centred sums; returns nothing if x has no spread.
+std::optional<Line> fit_line(std::span<const double> x, std::span<const double> y,
+                             const std::vector<std::size_t>* subset = nullptr) {
+  const std::size_t n = subset ? subset->size() : x.size();
+  if (n < 2) return std::nullopt;
+  auto at = [&](std::size_t k) { return subset ? (*subset)[k] : k; };
+  double mx = 0.0, my = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    mx += x[at(k)];
+    my += y[at(k)];
+  }
+  mx /= static_cast<double>(n);
+  my /= static_cast<double>(n);
+  double sxx = 0.0, sxy = 0.0, syy = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dx = x[at(k)] - mx, dy = y[at(k)] - my;
+    sxx += dx * dx;
+    sxy += dx * dy;
+    syy += dy * dy;
+  }
+  if (!(sxx > 0.0)) return std::nullopt;
+  Line l;
+  l.slope = sxy / sxx;
+  l.intercept = my - l.slope * mx;
+  const double rss = std::max(0.0, syy - l.slope * sxy);
+  l.slope_var = n > 2 ? rss / static_cast<double>(n - 2) / sxx : 0.0;
+  l.r2 = syy > 0.0 ? 1.0 - rss / syy : 1.0;
+  return l;
+}
+
+}  // namespace
+
+CycleFit fit_cycle(const StressStrainCycle& cycle) {
+  detail::require_same_size(cycle.strain, "The cycle's strain array", cycle.stress,
+                            "its stress array");
+  detail::require_min_size(cycle.strain, 3, "The stress-strain cycle",
+                           "to fit a slope with an error estimate");
+  detail::require_finite(cycle.strain, "The cycle's strain");
+  detail::require_finite(cycle.stress, "The cycle's stress");
+  const auto line = fit_line(cycle.strain, cycle.stress);
+  if (!line) {
+    throw InputError(msg("The cycle's strain is constant (", cycle.strain[0],
+                         "); a strain range is needed to measure a modulus."));
+  }
+  CycleFit out;
+  out.samples = cycle.strain.size();
+  out.slope = line->slope;
+  out.intercept = line->intercept;
+  out.slope_stderr = std::sqrt(line->slope_var);
+  out.r_squared = line->r2;
+
+  // A sample belongs to the branch of the strain step that leads into it.
+  std::vector<std::size_t> rising, falling;
+  const std::size_t n = cycle.strain.size();
+  for (std::size_t i = 1; i < n; ++i) {
+    const double d = cycle.strain[i] - cycle.strain[i - 1];
+    auto& branch = d > 0 ? rising : falling;
+    if (d == 0.0) continue;
+    if (branch.empty() || branch.back() != i - 1) branch.push_back(i - 1);
+    branch.push_back(i);
+  }
+  if (const auto l = fit_line(cycle.strain, cycle.stress, &rising))
+    out.slope_strain_rising = l->slope;
+  if (const auto l = fit_line(cycle.strain, cycle.stress, &falling)) {
+    out.slope_strain_falling = l->slope;
+  }
+
+  double area = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    area += 0.5 * (cycle.stress[i] + cycle.stress[j]) * (cycle.strain[j] - cycle.strain[i]);
+  }
+  out.loop_area = std::abs(area);
+  const auto [emin, emax] = std::minmax_element(cycle.strain.begin(), cycle.strain.end());
+  const auto [smin, smax] = std::minmax_element(cycle.stress.begin(), cycle.stress.end());
+  const double box = (*emax - *emin) * (*smax - *smin);
+  out.hysteresis_ratio = box > 0.0 ? out.loop_area / box : 0.0;
+  return out;
+}
+
+ElasticModuli elastic_moduli(const StressStrainCycle& compression, const StressStrainCycle& shear,
+                             CompressionRelation relation) {
+  ElasticModuli out;
+  out.relation = relation;
+  out.compression = fit_cycle(compression);
+  out.shear = fit_cycle(shear);
+  const double m = out.compression.slope;
+  const double s = out.shear.slope;
+  if (!(m > 0.0) || !(s > 0.0)) {
+    throw InputError(msg("The compression slope dσ_yy/dε_yy = ", m,
+                         " Pa and shear slope dσ_yx/dε_yx = ", s,
+                         " Pa must both be positive; check that stress and strain share a sign "
+                         "convention."));
+  }
+  const double g = 0.5 * s;
+  double nu = 0.0;
+  if (relation == CompressionRelation::PaperAsWritten) {
+    nu = 1.0 - m / (3.0 * s);
+  } else {
+    const double r = m / g;
+    // r ≤ 4/3 maps to ν ≤ −1 or ν > 1; r = 1 has no solution at all.
+    nu = r == 1.0 ? -std::numeric_limits<double>::infinity() : (r - 2.0) / (2.0 * (r - 1.0));
+  }
+  if (!(nu > -1.0 && nu < 0.5)) {
+    throw InputError(msg("The cycles give a Poisson ratio ν = ", nu, " (compression slope ", m,
+                         " Pa, shear slope ", s,
+                         " Pa), outside the physical range (−1, 0.5) "
+                         "where K and G are positive; the data are not an isotropic elastic "
+                         "response under the chosen relation."));
+  }
+  out.poisson = nu;
+  out.young = 2.0 * g * (1.0 + nu);
+  out.shear_modulus = g;
+  out.bulk = out.young / (3.0 * (1.0 - 2.0 * nu));
+  return out;
+}
+
+}  // namespace gs::analysis
