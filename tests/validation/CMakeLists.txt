@@ -1,0 +1,11 @@
+# Physics validation of the DEM stepper (label `validation`): closed forms, conservation laws and
+# invariants on small systems. Run with `ctest --test-dir <build> -L validation`.
+add_library(validation_support STATIC
+  support/damped_hertz.cpp
+  support/impact_rig.cpp
+)
+target_include_directories(validation_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(validation_support PUBLIC grainsweep_dem GTest::gtest)
+
+grainsweep_add_test(NAME validation_impact_normal LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_impact_normal.cpp)
