@@ -9,3 +9,5 @@ target_link_libraries(validation_support PUBLIC grainsweep_dem GTest::gtest)
 
 grainsweep_add_test(NAME validation_impact_normal LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_impact_normal.cpp)
+grainsweep_add_test(NAME validation_impact_oblique LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_impact_oblique.cpp)
