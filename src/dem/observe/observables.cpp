@@ -40,18 +40,19 @@ EnergyBreakdown energy(const DemState& s) {
   return e;
 }
 
-BeadSelection beads_in_layer(const DemState& s, Real y_low, Real y_high) {
-  return [&s, y_low, y_high](std::size_t k) {
+BeadMask beads_in_layer(const DemState& s, Real y_low, Real y_high) {
+  BeadMask mask(s.particles.size(), 0);
+  for (std::size_t k = 0; k < mask.size(); ++k) {
     const Real y = s.particles.position[k].y();
-    return y >= y_low && y < y_high;
-  };
+    mask[k] = (y >= y_low && y < y_high) ? 1 : 0;
+  }
+  return mask;
 }
 
-ContactCounts count_contacts(const DemState& s, const BeadSelection& select) {
+ContactCounts count_contacts(const DemState& s, const BeadMask* select) {
   const std::size_t n = s.particles.size();
-  std::vector<char> selected(n, 1);
-  if (select)
-    for (std::size_t k = 0; k < n; ++k) selected[k] = select(k) ? 1 : 0;
+  const BeadMask all(select ? 0 : n, 1);
+  const BeadMask& selected = select ? *select : all;
   std::vector<Index> per_bead(n, 0);
   ContactCounts out;
   for (std::size_t k = 0; k < s.pairs.size(); ++k) {

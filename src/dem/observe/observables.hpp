@@ -2,7 +2,7 @@
 // Observables computed on request from a DemState (never inside the step). All sums run in slot
 // order, so they are bitwise reproducible.
 
-#include <functional>
+#include <vector>
 
 #include "dem/state/dem_state.hpp"
 
@@ -19,11 +19,11 @@ struct EnergyBreakdown {
 
 EnergyBreakdown energy(const DemState& state);
 
-/// Selects beads by slot; an empty function selects all.
-using BeadSelection = std::function<bool(std::size_t)>;
+/// A selection of beads by slot: mask[k] != 0 selects bead k.
+using BeadMask = std::vector<char>;
 
 /// Beads whose centre lies in [y_low, y_high).
-BeadSelection beads_in_layer(const DemState& state, Real y_low, Real y_high);
+BeadMask beads_in_layer(const DemState& state, Real y_low, Real y_high);
 
 struct ContactCounts {
   Index beads = 0;          ///< selected beads
@@ -48,7 +48,7 @@ struct ContactCounts {
 
 /// Counts contacts as of the last force evaluation. A bead-bead contact belongs to the selection
 /// when either of its beads is selected.
-ContactCounts count_contacts(const DemState& state, const BeadSelection& select = {});
+ContactCounts count_contacts(const DemState& state, const BeadMask* select = nullptr);
 
 /// Solid volume of the beads over the volume between the walls [-].
 Real packing_fraction(const DemState& state);
