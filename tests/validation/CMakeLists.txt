@@ -11,3 +11,5 @@ grainsweep_add_test(NAME validation_impact_normal LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_impact_normal.cpp)
 grainsweep_add_test(NAME validation_impact_oblique LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_impact_oblique.cpp)
+grainsweep_add_test(NAME validation_rolling LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_rolling_resistance.cpp)
