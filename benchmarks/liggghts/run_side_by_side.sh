@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Side-by-side speed benchmark: grainsweep against LIGGGHTS 3.8 on the dense packed benchmark scene
+# (data/bench/packed_4100.json: 4100 beads at 700 kPa, walls fixed), the same contact model in both
+# (in.packed_bench; the differences are listed in README.md).
+#
+# Each round runs, one after the other: grainsweep 1 thread, LIGGGHTS 1 process, grainsweep
+# 2 threads, LIGGGHTS 2 MPI processes, so that the two codes of a pair see the same machine load.
+# Speed is particle-steps per second over the timed steps (after WARMUP untimed steps in both):
+# grainsweep prints particle_steps_per_s; for LIGGGHTS it is N*M/X from its last
+# "Loop time of X on P procs for N steps with M atoms" line. The last line of output is
+#   ratio_1core=R1 ratio_2core=R2 speedup_2threads=S
+# (medians over the rounds; ratios are grainsweep over LIGGGHTS, S is grainsweep 2 over 1 thread).
+#
+# Builds nothing. Env (defaults):
+#   GRAINSWEEP  path to the grainsweep binary (build/src/cli/grainsweep)
+#   SCENE       benchmark scene (data/bench/packed_4100.json)
+#   STEPS       timed steps per run (3000)     WARMUP  untimed steps first (200)
+#   ROUNDS      rounds, at least 3 (3)         MPIRUN_FLAGS  extra mpirun flags ("")
+set -euo pipefail
+
+repo=$(cd "$(dirname "$0")/../.." && pwd)
+gs=${GRAINSWEEP:-$repo/build/src/cli/grainsweep}
+scene=${SCENE:-$repo/data/bench/packed_4100.json}
+steps=${STEPS:-3000}
+warmup=${WARMUP:-200}
+rounds=${ROUNDS:-3}
+input=$repo/benchmarks/liggghts/in.packed_bench
+read -r -a mpirun_flags <<< "${MPIRUN_FLAGS:-}"
+
+die() {
+  echo "run_side_by_side.sh: $*" >&2
+  exit 1
+}
+[[ -x $gs ]] || die "grainsweep not found at $gs (build the grainsweep target, or set GRAINSWEEP)"
+[[ -f $scene ]] || die "scene $scene not found (grainsweep bench prepare writes it)"
+install_hint="GRAINSWEEP_WITH_LIGGGHTS=1 scripts/install-deps.sh installs LIGGGHTS and Open MPI"
+command -v liggghts > /dev/null || die "liggghts not found on PATH; $install_hint"
+command -v mpirun > /dev/null || die "mpirun not found on PATH; $install_hint"
+[[ $rounds -ge 3 ]] || die "ROUNDS=$rounds: at least 3 rounds are needed for a median"
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$gs" bench export-lammps --scene "$scene" --out "$work/packed.data" > /dev/null
+ly=$(awk '$3 == "ylo" { print $2 }' "$work/packed.data")
+[[ -n $ly ]] || die "could not read l_y from the exported data file"
+
+# --allow-run-as-root only where needed: Open MPI refuses root without it.
+root_flag=()
+[[ $(id -u) -eq 0 ]] && root_flag=(--allow-run-as-root)
+
+# grainsweep speed [particle-steps/s]; $1 = threads, $2 = variant.
+run_gs() {
+  local out
+  out=$("$gs" bench run --scene "$scene" --steps "$steps" --warmup "$warmup" --threads "$1" \
+    --variant "$2") || die "grainsweep bench run failed (threads $1, variant $2)"
+  sed -n 's/^particle_steps_per_s=//p' <<< "$out" | tail -1
+}
+
+# LIGGGHTS speed [particle-steps/s]; $1 = MPI processes (1: serial, no mpirun).
+run_lg() {
+  local cmd=(liggghts -in "$input" -var data packed.data -var steps "$steps" -var warmup "$warmup"
+    -var ly "$ly" -log none)
+  [[ $1 -gt 1 ]] && cmd=(mpirun "${root_flag[@]}" "${mpirun_flags[@]}" -np "$1" "${cmd[@]}")
+  (cd "$work" && "${cmd[@]}" > "lg_$1.out" 2>&1) ||
+    die "LIGGGHTS failed ($1 processes); its output: $(tail -5 "$work/lg_$1.out")"
+  # Loop time of X on P procs for N steps with M atoms
+  awk '/^Loop time of/ { x = $4; n = $9; m = $12 } END { if (x > 0) printf "%.4e\n", n * m / x }' \
+    "$work/lg_$1.out"
+}
+
+median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f\n", a / b }'; }
+
+echo "grainsweep vs LIGGGHTS 3.8: $(basename "$scene"), $steps timed steps after $warmup warm-up steps"
+echo "machine: $(nproc) cores; $(uptime | sed 's/.*load/load/')"
+echo "grainsweep: $gs"
+echo "LIGGGHTS: $(command -v liggghts), serial for 1 core, mpirun -np 2 for 2 cores"
+echo
+printf '%-6s %5s %16s %16s %8s\n' round cores grainsweep LIGGGHTS ratio
+gs1=() lg1=() gs2=() lg2=() r1=() r2=() s2=()
+for ((i = 1; i <= rounds; i++)); do
+  a=$(run_gs 1 full) b=$(run_lg 1)
+  gs1+=("$a") lg1+=("$b") r1+=("$(ratio "$a" "$b")")
+  printf '%-6s %5s %16s %16s %8s\n' "$i" 1 "$a" "$b" "${r1[-1]}"
+  c=$(run_gs 2 full) d=$(run_lg 2)
+  gs2+=("$c") lg2+=("$d") r2+=("$(ratio "$c" "$d")") s2+=("$(ratio "$c" "$a")")
+  printf '%-6s %5s %16s %16s %8s\n' "$i" 2 "$c" "$d" "${r2[-1]}"
+done
+echo
+echo "medians over $rounds rounds (particle-steps/s):"
+printf '  1 core : grainsweep %s  LIGGGHTS %s  ratio %s\n' "$(median "${gs1[@]}")" "$(median "${lg1[@]}")" "$(median "${r1[@]}")"
+printf '  2 cores: grainsweep %s  LIGGGHTS %s  ratio %s\n' "$(median "${gs2[@]}")" "$(median "${lg2[@]}")" "$(median "${r2[@]}")"
+printf '  grainsweep 2 threads / 1 thread: %s (per round: %s)\n' "$(median "${s2[@]}")" "${s2[*]}"
+echo
+echo "grainsweep skipping variants, 1 thread, once each (particle-steps/s):"
+for v in no-rolling frictionless no-damping; do
+  printf '  %-13s %s\n' "$v" "$(run_gs 1 "$v")"
+done
+echo "load at the end: $(uptime | sed 's/.*load/load/')"
+echo "ratio_1core=$(median "${r1[@]}") ratio_2core=$(median "${r2[@]}") speedup_2threads=$(median "${s2[@]}")"
