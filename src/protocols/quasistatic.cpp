@@ -53,6 +53,8 @@ enum class CycleKind { compression, shear };
 CycleSeries run_cycle(dem::DemState& s, const CycleParams& p, StageContext& ctx, CycleKind kind) {
   CycleSeries out;
   out.kind = kind == CycleKind::compression ? "compression" : "shear";
+  dem::Stepper stepper(s, ctx.threads);
+  if (!s.forces_valid) stepper.evaluate_forces();  // contacts and wall stress of the start
   const Real l0 = s.walls[1].y - s.walls[0].y;
   out.reference_height = l0;
   const Real rho_pack = dem::packing_fraction(s) * s.material.density;
@@ -94,8 +96,6 @@ CycleSeries run_cycle(dem::DemState& s, const CycleParams& p, StageContext& ctx,
   const std::int64_t total = std::llround(4 * out.leg_time / dt);
   const std::int64_t every =
       std::max<std::int64_t>(1, std::llround(out.leg_time / dt / std::max(1, p.samples_per_leg)));
-  dem::Stepper stepper(s, ctx.threads);
-  if (!s.forces_valid) stepper.evaluate_forces();
   const auto t0 = std::chrono::steady_clock::now();
   record();
   std::int64_t done = 0;

@@ -43,8 +43,10 @@ struct CycleSeries {
 /// M = (1/V) sum_c (dF_n/d delta) (b_c . y)^2 (n_c . y)^2 with b the branch vector.
 Real affine_uniaxial_modulus(const dem::DemState& state);
 
-/// Compression: bottom fixed, top wall moves down then up then down; sigma_yy on the top wall,
-/// eps_yy = (l_y - l_y0)/l_y0 (negative in compression).
+/// Compression: bottom fixed, top wall moves down then up then down; sigma_yy on the top wall
+/// (compressive positive), eps_yy = (l_y - l_y0)/l_y0 as the paper defines it (negative in
+/// compression), so d sigma / d eps < 0: negate the strain before analysis::fit_cycle, which wants
+/// both positive in compression.
 CycleSeries run_compression_cycle(dem::DemState& state, const CycleParams& params,
                                   StageContext& context);
 /// Shear: walls fixed in y, top wall moves along x; sigma_yx = shear stress the lid applies
