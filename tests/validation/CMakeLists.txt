@@ -3,6 +3,7 @@
 add_library(validation_support STATIC
   support/damped_hertz.cpp
   support/impact_rig.cpp
+  support/packing_rig.cpp
 )
 target_include_directories(validation_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(validation_support PUBLIC grainsweep_dem GTest::gtest)
@@ -13,3 +14,5 @@ grainsweep_add_test(NAME validation_impact_oblique LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_impact_oblique.cpp)
 grainsweep_add_test(NAME validation_rolling LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_rolling_resistance.cpp)
+grainsweep_add_test(NAME validation_energy LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_energy_conservation.cpp)
