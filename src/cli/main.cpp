@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "cli/bench_command.hpp"
+#include "cli/protocol_command.hpp"
 #include "cli/scene_command.hpp"
 #include "core/error.hpp"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   gs::cli::add_scene_command(app);
   gs::cli::add_bench_command(app);
+  gs::cli::add_protocol_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
