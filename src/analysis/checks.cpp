@@ -1,12 +1,20 @@
 #include "analysis/checks.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
 
 namespace gs::analysis::detail {
 
 void require_finite(std::span<const double> values, std::string_view what) {
+  // Branch-free scan first (an exponent of all ones marks NaN and ±inf), so that the common
+  // all-finite case vectorises; only a failure pays for locating the bad sample.
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+  bool bad = false;
+  for (double v : values) bad |= (std::bit_cast<std::uint64_t>(v) & kExponent) == kExponent;
+  if (!bad) return;
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (!std::isfinite(values[i])) {
       throw InputError(msg(what, "[", i, "] is ", values[i],

@@ -2,11 +2,69 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 
 #include "analysis/checks.hpp"
 #include "core/error.hpp"
 
 namespace gs::analysis {
+
+namespace detail {
+
+void moving_average_valid(std::span<const double> x, std::size_t window, double* trend) {
+  const std::size_t n = x.size();
+  const std::size_t h = window / 2;
+  const bool even = window % 2 == 0;
+  const double inv = 1.0 / static_cast<double>(window);
+  // Valid centres i ∈ [h, n − h); the running sum covers the m (odd) or m − 1 (even) inner
+  // samples, the even window's half-weight ends are added afterwards.
+  const std::size_t first = h;
+  const std::size_t count = n - 2 * h;
+  const std::size_t inner = even ? h - 1 : h;
+  // Sums run over x − x[0]: a layer height of millimetres oscillating by nanometres would
+  // otherwise lose the oscillation's digits in the sums' rounding. The centres are cut into
+  // kChains equal stretches, each with its own running sum started exactly: that bounds the
+  // drift of each sum and lets the independent additions overlap in the pipeline.
+  constexpr std::size_t kChains = 4;
+  const double ref = x[0];
+  const double* xs = x.data();
+  const std::size_t len = count / kChains;
+  std::array<double, kChains> sum{};
+  std::array<std::size_t, kChains> at{};
+  for (std::size_t c = 0; c < kChains; ++c) {
+    at[c] = first + c * len;
+    if (len == 0) continue;
+    for (std::size_t k = at[c] - inner; k <= at[c] + inner; ++k) sum[c] += xs[k] - ref;
+    trend[at[c] - first] = sum[c];
+  }
+  for (std::size_t step = 1; step < len; ++step) {
+    for (std::size_t c = 0; c < kChains; ++c) {
+      const std::size_t i = at[c] + step;
+      sum[c] += (xs[i + inner] - ref) - (xs[i - inner - 1] - ref);
+      trend[i - first] = sum[c];
+    }
+  }
+  // The count % kChains centres left over continue the last stretch.
+  std::size_t i = first + kChains * len;
+  double tail = 0.0;
+  if (len == 0) {
+    for (std::size_t k = i - inner; k <= i + inner; ++k) tail += xs[k] - ref;
+  } else {
+    tail = sum[kChains - 1];
+    tail += (xs[i + inner] - ref) - (xs[i - inner - 1] - ref);
+  }
+  for (; i < first + count; ++i) {
+    if (i > first + kChains * len) tail += (xs[i + inner] - ref) - (xs[i - inner - 1] - ref);
+    trend[i - first] = tail;
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    double t = trend[k];
+    if (even) t += 0.5 * ((xs[k] - ref) + (xs[k + 2 * h] - ref));
+    trend[k] = ref + t * inv;
+  }
+}
+
+}  // namespace detail
 
 DetrendResult detrend_moving_average(std::span<const double> x, std::size_t window, EdgeMode edge) {
   if (window < 2) {
@@ -18,27 +76,10 @@ DetrendResult detrend_moving_average(std::span<const double> x, std::size_t wind
   detail::require_finite(x, "The signal to detrend");
 
   const std::size_t n = x.size();
-  const std::size_t h = window / 2;
-  const bool even = window % 2 == 0;
-  const double inv = 1.0 / static_cast<double>(window);
-
-  // Valid centres i ∈ [h, n − h) for odd windows; for even windows the 2×m average needs x[i±h],
-  // which is the same range. Running sum over the m (odd) or m − 1 (even) inner samples.
-  const std::size_t first = h;
-  const std::size_t last = n - h;  // exclusive
+  const std::size_t first = window / 2;
+  const std::size_t last = n - first;  // exclusive
   std::vector<double> trend_valid(last - first);
-  // The sum runs over x − x[0]: a layer height of millimetres oscillating by nanometres would
-  // otherwise lose the oscillation's digits in the running sum's rounding.
-  const double ref = x[0];
-  const std::size_t inner = even ? h - 1 : h;  // inner half-width
-  double sum = 0.0;
-  for (std::size_t k = first - inner; k <= first + inner; ++k) sum += x[k] - ref;
-  for (std::size_t i = first; i < last; ++i) {
-    if (i > first) sum += (x[i + inner] - ref) - (x[i - inner - 1] - ref);
-    double t = sum;
-    if (even) t += 0.5 * ((x[i - h] - ref) + (x[i + h] - ref));
-    trend_valid[i - first] = ref + t * inv;
-  }
+  detail::moving_average_valid(x, window, trend_valid.data());
 
   DetrendResult out;
   if (edge == EdgeMode::Trim) {

@@ -55,4 +55,13 @@ struct PolynomialDetrendResult {
 PolynomialDetrendResult detrend_polynomial(std::span<const double> t, std::span<const double> x,
                                            int degree);
 
+namespace detail {
+
+/// The kernel of detrend_moving_average without input checks, for callers that validated x
+/// (window ≥ 2, x.size() > window, all finite): writes the trend at the valid centres
+/// i ∈ [window/2, n − window/2) to trend[0 .. n − 2·(window/2)).
+void moving_average_valid(std::span<const double> x, std::size_t window, double* trend);
+
+}  // namespace detail
+
 }  // namespace gs::analysis

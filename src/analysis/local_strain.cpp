@@ -31,36 +31,56 @@ OscillationFit fit_oscillation(std::span<const double> values, double omega,
   for (std::size_t i = start; i < n; ++i) mean += values[i];
   mean /= static_cast<double>(window);
 
+  // q, then the residual q − trend in place of the trend: the whole recipe needs two buffers.
+  // The window checks above guarantee a valid moving average (window + 1 ≤ n).
   std::vector<double> q(n);
   if (norm == Normalisation::RelativeToMean) {
     if (!(mean > 0.0)) {
       throw InputError(msg("The mean layer height over the last ", options.periods_averaged,
                            " periods is ", mean,
-                           " m; a positive height is needed to form the "
-                           "strain (l − ⟨l⟩)/⟨l⟩."));
+                           " m; a positive height is needed to form the strain (l − ⟨l⟩)/⟨l⟩."));
     }
-    for (std::size_t i = 0; i < n; ++i) q[i] = (values[i] - mean) / mean;
+    const double inv_mean = 1.0 / mean;  // a multiply per sample instead of a divide
+    for (std::size_t i = 0; i < n; ++i) q[i] = (values[i] - mean) * inv_mean;
   } else {
     for (std::size_t i = 0; i < n; ++i) q[i] = values[i] - mean;
   }
 
-  const DetrendResult d = detrend_moving_average(q, options.samples_per_period, options.edge);
-  const std::size_t first = std::max(start, d.first_index);
-  const std::size_t end = d.first_index + d.residual.size();
+  std::size_t first = 0, end = 0;
+  std::vector<double> residual;
+  if (options.edge == EdgeMode::Trim) {
+    const std::size_t m = options.samples_per_period, h = m / 2;
+    if (n < m + 1) {
+      throw InputError(msg("The time series has ", n, " samples; at least ", m + 1,
+                           " are needed for a centred one-period moving average."));
+    }
+    residual.resize(n - 2 * h);
+    detail::moving_average_valid(q, m, residual.data());
+    for (std::size_t k = 0; k < residual.size(); ++k) residual[k] = q[k + h] - residual[k];
+    first = std::max(start, h);
+    end = n - h;
+    residual.erase(residual.begin(), residual.begin() + static_cast<std::ptrdiff_t>(first - h));
+  } else {
+    DetrendResult d = detrend_moving_average(q, options.samples_per_period, options.edge);
+    first = std::max(start, d.first_index);
+    end = d.first_index + d.residual.size();
+    residual.assign(d.residual.begin() + static_cast<std::ptrdiff_t>(first - d.first_index),
+                    d.residual.end());
+  }
   if (end <= first) {
     throw InputError(
         "The averaging window has no samples left after the moving-average edge "
         "treatment; supply more periods.");
   }
-  const std::span<const double> fitted(d.residual.data() + (first - d.first_index), end - first);
+  const std::span<const double> fitted(residual.data(), end - first);
 
   const double dt =
       2.0 * std::numbers::pi / (omega * static_cast<double>(options.samples_per_period));
   OscillationFit out;
   out.omega = omega;
   out.mean = mean;
-  out.fit = fit_sine_uniform(fitted, options.t0 + static_cast<double>(first) * dt, dt, omega,
-                             options.harmonics);
+  out.fit = detail::fit_sine_uniform_finite(fitted, options.t0 + static_cast<double>(first) * dt,
+                                            dt, omega, options.harmonics);
   out.amplitude = out.fit.amplitude;
   out.phase = out.fit.phase;
   out.first_sample = first;

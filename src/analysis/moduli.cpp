@@ -54,8 +54,9 @@ CycleFit fit_cycle(const StressStrainCycle& cycle) {
                            "to fit a slope with an error estimate");
   detail::require_finite(cycle.strain, "The cycle's strain");
   detail::require_finite(cycle.stress, "The cycle's stress");
+  const auto [emin, emax] = std::minmax_element(cycle.strain.begin(), cycle.strain.end());
   const auto line = fit_line(cycle.strain, cycle.stress);
-  if (!line) {
+  if (!line || *emin == *emax) {
     throw InputError(msg("The cycle's strain is constant (", cycle.strain[0],
                          "); a strain range is needed to measure a modulus."));
   }
@@ -82,13 +83,18 @@ CycleFit fit_cycle(const StressStrainCycle& cycle) {
     out.slope_strain_falling = l->slope;
   }
 
+  // ∮ of a constant vanishes; subtracting the mean stress first keeps a confining stress of
+  // 1e5–1e6 Pa from swamping a loop of a few pascals in rounding.
+  double mean_stress = 0.0;
+  for (double s : cycle.stress) mean_stress += s;
+  mean_stress /= static_cast<double>(n);
   double area = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    area += 0.5 * (cycle.stress[i] + cycle.stress[j]) * (cycle.strain[j] - cycle.strain[i]);
+    area += 0.5 * ((cycle.stress[i] - mean_stress) + (cycle.stress[j] - mean_stress)) *
+            (cycle.strain[j] - cycle.strain[i]);
   }
   out.loop_area = std::abs(area);
-  const auto [emin, emax] = std::minmax_element(cycle.strain.begin(), cycle.strain.end());
   const auto [smin, smax] = std::minmax_element(cycle.stress.begin(), cycle.stress.end());
   const double box = (*emax - *emin) * (*smax - *smin);
   out.hysteresis_ratio = box > 0.0 ? out.loop_area / box : 0.0;

@@ -38,10 +38,20 @@ struct SineFit {
 SineFit fit_sine(std::span<const double> t, std::span<const double> x, double omega,
                  int harmonics = 1);
 
-/// The same fit for uniform sampling t_i = t0 + i·dt. sin/cos are advanced by a complex rotation
-/// (re-seeded exactly every 256 samples) instead of being evaluated per sample, which makes this
-/// the fast path for sweeps. Also throws if a harmonic reaches the Nyquist frequency (kω·dt ≥ π).
+/// The same fit for uniform sampling t_i = t0 + i·dt. sin/cos are advanced by complex rotation
+/// (re-seeded exactly every 1024 samples) instead of being evaluated per sample, which makes
+/// this the fast path for sweeps. Also throws if a harmonic reaches the Nyquist frequency (kω·dt ≥
+/// π).
 SineFit fit_sine_uniform(std::span<const double> x, double t0, double dt, double omega,
                          int harmonics = 1);
+
+namespace detail {
+
+/// fit_sine_uniform for a caller that has already checked every sample of x is finite; all
+/// other checks still apply.
+SineFit fit_sine_uniform_finite(std::span<const double> x, double t0, double dt, double omega,
+                                int harmonics);
+
+}  // namespace detail
 
 }  // namespace gs::analysis
