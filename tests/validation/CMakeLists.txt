@@ -16,3 +16,7 @@ grainsweep_add_test(NAME validation_rolling LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_rolling_resistance.cpp)
 grainsweep_add_test(NAME validation_energy LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_energy_conservation.cpp)
+grainsweep_add_test(NAME validation_periodic LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_periodic_boundaries.cpp)
+grainsweep_add_test(NAME validation_servo LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_servo.cpp)
