@@ -20,3 +20,7 @@ grainsweep_add_test(NAME validation_periodic LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_periodic_boundaries.cpp)
 grainsweep_add_test(NAME validation_servo LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_servo.cpp)
+grainsweep_add_test(NAME validation_determinism LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_determinism.cpp)
+grainsweep_add_test(NAME validation_numerical_safety LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_numerical_safety.cpp)

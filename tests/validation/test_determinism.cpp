@@ -1,0 +1,93 @@
+// Thread-count independence: a dense scene run with 1 and with 2 threads must give the same
+// bytes in every state array (the stepper writes per-pair results, then sums them per bead in a
+// fixed order, and reduces per-block partials in block order).
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "dem/stepper.hpp"
+#include "support/report.hpp"
+
+namespace gs::validation {
+namespace {
+
+constexpr int kSide = 10, kLayers = 14;  // 1400 beads: 3 bead blocks of 512, > 2048 pairs
+constexpr double kRadius = 3e-4, kSpacing = 5.98e-4;  // lattice neighbours overlap by 2 um
+
+/// A jittered simple-cubic lattice of touching beads with random velocities and spins, between
+/// a fixed bottom wall and a servo top wall, with the paper's material (friction, rolling
+/// resistance and damping on).
+dem::DemState dense_scene() {
+  dem::DemState s;
+  s.box = dem::PeriodicBox(kSide * kSpacing, kSide * kSpacing);
+  s.walls[dem::bottom].y = 0.0;
+  s.walls[dem::top].y = (kLayers - 1) * kSpacing + 2 * kRadius - 2e-6;
+  dem::ServoLaw servo;
+  servo.target_stress = 1e5;
+  servo.max_speed = 1.0;
+  servo.gain_p = 0.05;
+  s.walls[dem::top].normal_law = servo;
+  const CounterRng rng(5, 7);
+  std::uint64_t draw = 0;
+  auto uniform = [&] { return rng.uniform(draw++) - 0.5; };
+  std::int64_t id = 0;
+  for (int iy = 0; iy < kLayers; ++iy)
+    for (int ix = 0; ix < kSide; ++ix)
+      for (int iz = 0; iz < kSide; ++iz) {
+        const Vec3 x((ix + 0.5) * kSpacing + 1e-6 * uniform(), kRadius - 1e-6 + iy * kSpacing,
+                     (iz + 0.5) * kSpacing + 1e-6 * uniform());
+        const Vec3 v(uniform(), uniform(), uniform()), w(uniform(), uniform(), uniform());
+        s.particles.add(id++, kRadius, s.material.density, x, 0.4 * v, 2000.0 * w);
+      }
+  return s;
+}
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+TEST(Determinism, OneAndTwoThreadsGiveIdenticalBytes) {
+  dem::DemState one = dense_scene(), two = dense_scene();
+  dem::Stepper(one, 1).run(1500);
+  dem::Stepper(two, 2).run(1500);
+
+  report("determinism_beads", double(one.particles.size()));
+  report("determinism_pairs", double(one.pairs.size()));
+  report("determinism_rebuilds", double(one.rebuild_count));
+  ASSERT_GT(one.pairs.size(), 2u * 2048u) << "the pair pass must split into several tasks";
+  ASSERT_GT(one.particles.size(), 2u * 512u) << "the bead pass must split into several blocks";
+  ASSERT_GT(one.rebuild_count, 1);
+  std::size_t touching = 0;
+  for (auto st : one.pairs.status) touching += st != dem::ContactStatus::open;
+  ASSERT_GT(touching, 1000u);
+
+  const dem::Particles &p1 = one.particles, &p2 = two.particles;
+  EXPECT_TRUE(same_bytes(p1.position, p2.position));
+  EXPECT_TRUE(same_bytes(p1.image, p2.image));
+  EXPECT_TRUE(same_bytes(p1.velocity, p2.velocity));
+  EXPECT_TRUE(same_bytes(p1.angular_velocity, p2.angular_velocity));
+  EXPECT_TRUE(same_bytes(p1.force, p2.force));
+  EXPECT_TRUE(same_bytes(p1.torque, p2.torque));
+  EXPECT_TRUE(same_bytes(one.pairs.i, two.pairs.i));
+  EXPECT_TRUE(same_bytes(one.pairs.j, two.pairs.j));
+  EXPECT_TRUE(same_bytes(one.pairs.tangential_displacement, two.pairs.tangential_displacement));
+  EXPECT_TRUE(same_bytes(one.pairs.status, two.pairs.status));
+  for (int w = 0; w < 2; ++w) {
+    EXPECT_TRUE(same_bytes(one.wall_contacts.tangential_displacement[w],
+                           two.wall_contacts.tangential_displacement[w]));
+    EXPECT_TRUE(same_bytes(one.wall_contacts.status[w], two.wall_contacts.status[w]));
+    EXPECT_EQ(std::memcmp(&one.walls[w].y, &two.walls[w].y, sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(one.walls[w].force.data(), two.walls[w].force.data(), sizeof(Vec3)), 0);
+  }
+  EXPECT_EQ(std::get<dem::ServoLaw>(one.walls[dem::top].normal_law).integral,
+            std::get<dem::ServoLaw>(two.walls[dem::top].normal_law).integral);
+  EXPECT_EQ(one.rebuild_count, two.rebuild_count);
+  EXPECT_EQ(one.step, two.step);
+}
+
+}  // namespace
+}  // namespace gs::validation
