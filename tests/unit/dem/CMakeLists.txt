@@ -1,0 +1,7 @@
+# Fast kernel tests of the DEM layer (label `unit`).
+grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
+  test_contact_kernels.cpp
+  test_motion_law.cpp
+  test_neighbor_list.cpp
+  test_random_packing.cpp
+)
