@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include "analysis/peaks.hpp"
 #include "core/error.hpp"
@@ -71,7 +72,11 @@ TEST_P(SingleResonance, CubicRefinementBeatsTheGridAndWidthGivesQ) {
 INSTANTIATE_TEST_SUITE_P(QAndGridOffset, SingleResonance,
                          ::testing::Values(Case{5, 0.0}, Case{5, 0.37}, Case{10, 0.5},
                                            Case{10, 0.9}, Case{25, 0.13}, Case{25, 0.77},
-                                           Case{50, 0.25}, Case{50, 0.6}, Case{100, 0.45}));
+                                           Case{50, 0.25}, Case{50, 0.6}, Case{100, 0.45}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return "Q" + std::to_string(static_cast<int>(info.param.q)) + "_at" +
+                                  std::to_string(static_cast<int>(info.param.frac * 100)) + "pct";
+                         });
 
 TEST(Peaks, SumOfOscillatorsBelowOmegaMax) {
   // Two modes below the paper's 2.5e5 rad/s cut-off and one above it, which must be ignored.
