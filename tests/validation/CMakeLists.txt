@@ -4,9 +4,12 @@ add_library(validation_support STATIC
   support/damped_hertz.cpp
   support/impact_rig.cpp
   support/packing_rig.cpp
+  support/regression.cpp
 )
 target_include_directories(validation_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(validation_support PUBLIC grainsweep_dem GTest::gtest)
+target_link_libraries(validation_support PUBLIC grainsweep_dem GTest::gtest
+  PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(validation_support PRIVATE GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 grainsweep_add_test(NAME validation_impact_normal LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_impact_normal.cpp)

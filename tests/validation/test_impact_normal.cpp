@@ -14,6 +14,7 @@
 #include "dem/stepper.hpp"
 #include "support/damped_hertz.hpp"
 #include "support/impact_rig.hpp"
+#include "support/regression.hpp"
 #include "support/report.hpp"
 #include "support/tolerance.hpp"
 
@@ -26,6 +27,13 @@ constexpr double kStepsPerContact = 200;       // dt = t_c / 200 (elastic Hertz 
 // as in LIGGGHTS), which makes the restitution error first order in dt; at e = 0.2 it is 0.63 %
 // at t_c / 200 and 0.30 % at t_c / 400 (see RestitutionErrorIsFirstOrderInDt).
 constexpr double kStepsPerContactDamped = 400;
+// Against the values recorded in data/validation/impact_normal.json (a single impact is not
+// chaotic: compiler and instruction-set changes move these by ~1e-14).
+constexpr double kRegressionTolerance = 1e-9;
+
+::testing::AssertionResult recorded(const std::string& key, double value) {
+  return matches_recorded("impact_normal", key, value, kRegressionTolerance);
+}
 
 dem::Material elastic_material(double youngs, double poisson, double density, double friction) {
   dem::Material m;
@@ -101,6 +109,10 @@ TEST_P(ChungOoiTest1, OverlapForceDurationMatchHertz) {
   EXPECT_TRUE(near_relative("max force", rec.max_force, f_max, kClosedFormTolerance));
   EXPECT_TRUE(near_relative("duration", rec.duration(), t_c, kClosedFormTolerance));
   EXPECT_TRUE(near_relative("rebound ratio", rebound_ratio_pair(s, v), 1.0, kClosedFormTolerance));
+  EXPECT_TRUE(recorded(tag + "_max_overlap", rec.max_overlap));
+  EXPECT_TRUE(recorded(tag + "_max_force", rec.max_force));
+  EXPECT_TRUE(recorded(tag + "_duration", rec.duration()));
+  EXPECT_TRUE(recorded(tag + "_rebound_ratio", rebound_ratio_pair(s, v)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Materials, ChungOoiTest1,
@@ -145,6 +157,10 @@ TEST_P(ChungOoiTest2, SphereOnWallMatchesHertz) {
   EXPECT_TRUE(near_relative("duration", rec.duration(), t_c, kClosedFormTolerance));
   EXPECT_TRUE(
       near_relative("rebound ratio", s.particles.velocity[0].y() / v, 1.0, kClosedFormTolerance));
+  EXPECT_TRUE(recorded(tag + "_max_overlap", rec.max_overlap));
+  EXPECT_TRUE(recorded(tag + "_max_force", rec.max_force));
+  EXPECT_TRUE(recorded(tag + "_duration", rec.duration()));
+  EXPECT_TRUE(recorded(tag + "_rebound_ratio", s.particles.velocity[0].y() / v));
 }
 
 INSTANTIATE_TEST_SUITE_P(Materials, ChungOoiTest2,
@@ -204,6 +220,8 @@ TEST_P(ChungOoiTest3, ReboundRatioEqualsRequestedRestitution) {
   EXPECT_TRUE(
       near_relative("rebound ratio", hit.rebound_ratio, c.restitution, kClosedFormTolerance));
   EXPECT_TRUE(near_relative("duration", hit.contact.duration(), t_ref, kClosedFormTolerance));
+  EXPECT_TRUE(recorded(tag + "_duration", hit.contact.duration()));
+  EXPECT_TRUE(recorded(tag + "_rebound_ratio", hit.rebound_ratio));
 }
 
 std::vector<Test3Case> test3_cases() {
@@ -276,6 +294,8 @@ TEST(PaperBead, ImpactOnBeadAtPaperStep) {
   report("paper_bead_pair_rel_err_restitution", relative_error(ratio, mat.restitution));
   EXPECT_TRUE(near_relative("duration", rec.duration(), t_ref, kPaperStepTolerance));
   EXPECT_TRUE(near_relative("rebound ratio", ratio, mat.restitution, kPaperStepTolerance));
+  EXPECT_TRUE(recorded("paper_bead_pair_duration", rec.duration()));
+  EXPECT_TRUE(recorded("paper_bead_pair_rebound_ratio", ratio));
 }
 
 TEST(PaperBead, ImpactOnWallAtPaperStep) {
@@ -297,6 +317,8 @@ TEST(PaperBead, ImpactOnWallAtPaperStep) {
   EXPECT_TRUE(near_relative("duration", hit.contact.duration(), t_ref, kPaperStepTolerance));
   EXPECT_TRUE(
       near_relative("rebound ratio", hit.rebound_ratio, mat.restitution, kPaperStepTolerance));
+  EXPECT_TRUE(recorded("paper_bead_wall_duration", hit.contact.duration()));
+  EXPECT_TRUE(recorded("paper_bead_wall_rebound_ratio", hit.rebound_ratio));
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "dem/stepper.hpp"
 #include "support/damped_hertz.hpp"
 #include "support/impact_rig.hpp"
+#include "support/regression.hpp"
 #include "support/report.hpp"
 #include "support/tolerance.hpp"
 
@@ -28,7 +29,12 @@ namespace gs::validation {
 namespace {
 
 constexpr double kClosedFormTolerance = 5e-3;
-constexpr double kStepsPerContact = 200;  // dt = t_c / 200 with the elastic Hertz t_c of v_n
+constexpr double kStepsPerContact = 200;       // dt = t_c / 200 with the elastic Hertz t_c of v_n
+constexpr double kRegressionTolerance = 1e-9;  // vs data/validation/impact_oblique.json
+
+::testing::AssertionResult recorded(const std::string& key, double value) {
+  return matches_recorded("impact_oblique", key, value, kRegressionTolerance);
+}
 
 dem::Material frictional_material(double youngs, double poisson, double density, double friction,
                                   double restitution) {
@@ -107,6 +113,9 @@ TEST_P(ChungOoiTest4, ReboundInGrossSlidingMatchesImpulseClosedForm) {
   EXPECT_EQ(w_out.y(), 0.0);
 
   const double dv_t = v_t - v_out.x();  // loss of tangential velocity
+  EXPECT_TRUE(recorded(tag + "_vx_out", v_out.x()));
+  EXPECT_TRUE(recorded(tag + "_vy_out", v_out.y()));
+  EXPECT_TRUE(recorded(tag + "_wz_out", w_out.z()));
   if (gross_sliding) {
     const double dv_closed = mu * (1 + e) * v_n;           // Chung & Ooi's closed form
     const double w_closed = 2.5 * mu * (1 + e) * v_n / r;  // 5 mu (1+e) v_n / (2R)
@@ -238,6 +247,9 @@ TEST_P(ChungOoiSpin, SlidingImpactWithSpinMatchesImpulseClosedForm) {
   EXPECT_TRUE(near_relative("v_y of b", p.velocity[1].y(), j / im.m_b, kClosedFormTolerance));
   EXPECT_TRUE(near_relative("spin change of a", dw_a, -j * l_a / im.i_a, kClosedFormTolerance));
   EXPECT_TRUE(near_relative("spin change of b", dw_b, -j * l_b / im.i_b, kClosedFormTolerance));
+  EXPECT_TRUE(recorded(tag + "_vy_a", p.velocity[0].y()));
+  EXPECT_TRUE(recorded(tag + "_dw_a", dw_a));
+  EXPECT_TRUE(recorded(tag + "_rebound_ratio", ratio));
 }
 
 INSTANTIATE_TEST_SUITE_P(Spins, ChungOoiSpin,
@@ -301,6 +313,7 @@ TEST(ChungOoiSpinHalfRestitution, StickingBranchCarriesTheExcessImpulse) {
         near_relative("excess impulse", excess, j_t_sticking - kSpinMu * j_abs_n_sticking, 1e-9))
         << c.name;
     EXPECT_GT(excess / (kSpinMu * j_abs_n), 0.02) << c.name;
+    EXPECT_TRUE(recorded(tag + "_tangential_impulse", j_t));
   }
 }
 
