@@ -31,8 +31,7 @@ OscillationFit fit_oscillation(std::span<const double> values, double omega,
   for (std::size_t i = start; i < n; ++i) mean += values[i];
   mean /= static_cast<double>(window);
 
-  // q, then the residual q − trend in place of the trend: the whole recipe needs two buffers.
-  // The window checks above guarantee a valid moving average (window + 1 ≤ n).
+  // q, then the residual q − trend written over the trend: the recipe needs two buffers.
   std::vector<double> q(n);
   if (norm == Normalisation::RelativeToMean) {
     if (!(mean > 0.0)) {
@@ -48,6 +47,7 @@ OscillationFit fit_oscillation(std::span<const double> values, double omega,
 
   std::size_t first = 0, end = 0;
   std::vector<double> residual;
+  std::size_t offset = 0;  // index in `residual` of sample `first`
   if (options.edge == EdgeMode::Trim) {
     const std::size_t m = options.samples_per_period, h = m / 2;
     if (n < m + 1) {
@@ -59,20 +59,20 @@ OscillationFit fit_oscillation(std::span<const double> values, double omega,
     for (std::size_t k = 0; k < residual.size(); ++k) residual[k] = q[k + h] - residual[k];
     first = std::max(start, h);
     end = n - h;
-    residual.erase(residual.begin(), residual.begin() + static_cast<std::ptrdiff_t>(first - h));
+    offset = first - h;
   } else {
     DetrendResult d = detrend_moving_average(q, options.samples_per_period, options.edge);
     first = std::max(start, d.first_index);
     end = d.first_index + d.residual.size();
-    residual.assign(d.residual.begin() + static_cast<std::ptrdiff_t>(first - d.first_index),
-                    d.residual.end());
+    offset = first - d.first_index;
+    residual = std::move(d.residual);
   }
   if (end <= first) {
     throw InputError(
         "The averaging window has no samples left after the moving-average edge "
         "treatment; supply more periods.");
   }
-  const std::span<const double> fitted(residual.data(), end - first);
+  const std::span<const double> fitted(residual.data() + offset, end - first);
 
   const double dt =
       2.0 * std::numbers::pi / (omega * static_cast<double>(options.samples_per_period));

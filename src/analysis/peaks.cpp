@@ -62,10 +62,10 @@ Candidate prominence(std::span<const double> y, std::size_t peak) {
 void refine(std::span<const double> w, std::span<const double> y, std::size_t i,
             const PeakOptions& o, Peak& p) {
   const std::size_t n = w.size();
-  const double floor = o.fit_level * y[i];
+  const double fit_floor = o.fit_level * y[i];
   std::size_t lo = i, hi = i;
-  while (lo > 0 && i - lo < o.fit_half_window && (i - lo < 2 || y[lo - 1] >= floor)) --lo;
-  while (hi + 1 < n && hi - i < o.fit_half_window && (hi - i < 2 || y[hi + 1] >= floor)) ++hi;
+  while (lo > 0 && i - lo < o.fit_half_window && (i - lo < 2 || y[lo - 1] >= fit_floor)) --lo;
+  while (hi + 1 < n && hi - i < o.fit_half_window && (hi - i < 2 || y[hi + 1] >= fit_floor)) ++hi;
   p.window_clipped = i - lo < 2 || hi - i < 2;
   // Next to an edge, borrow points from the open side so the cubic keeps a residual to spare.
   while (hi - lo + 1 < 5 && hi + 1 < n && hi - i < o.fit_half_window) ++hi;
@@ -153,6 +153,14 @@ PeakSearch find_peaks(std::span<const double> omega, std::span<const double> y,
   detail::require_finite(omega, "The frequency array ω");
   detail::require_finite(y, "The spectrum value");
   detail::require_strictly_increasing(omega, "The frequency array ω");
+  // Fit window and half-power levels are fractions of the peak height, which only mean
+  // something for an amplitude or power spectrum.
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    if (y[i] < 0.0) {
+      throw InputError(msg("The spectrum value at ω = ", omega[i], " rad/s is ", y[i],
+                           "; peaks are sought in non-negative amplitude or power spectra."));
+    }
+  }
   if (!(options.fit_level >= 0.0 && options.fit_level < 1.0)) {
     throw InputError(msg("fit_level is ", options.fit_level,
                          "; a fraction in [0, 1) of the peak height was expected."));

@@ -73,7 +73,8 @@ struct PeakSearch {
 /// s·sqrt(gᵀ C g), with C = RSS/(m − 4)·(VᵀV)⁻¹ the coefficient covariance and
 /// g = −(0, 1, 2u, 3u²)/p''(u) the sensitivity of the root (implicit differentiation of p' = 0).
 /// Half-power crossings are searched on the full input, not only the search window.
-/// Throws gs::InputError for mismatched or non-finite arrays, ω not strictly increasing,
+/// Throws gs::InputError for mismatched or non-finite arrays, a negative y (y must be an
+/// amplitude or a power), ω not strictly increasing,
 /// fit_half_window < 2, omega_max ≤ omega_min, or fewer than 5 points in the search window.
 /// A flat spectrum or one without a sufficiently prominent interior maximum returns no peaks
 /// and says why in no_peak_reason.

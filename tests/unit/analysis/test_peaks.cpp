@@ -214,6 +214,8 @@ TEST(Peaks, RejectsBadInput) {
   EXPECT_NO_THROW(find_peaks(w, y));
   y[2] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(find_peaks(w, y), InputError);
+  y[2] = -2;
+  EXPECT_THROW(find_peaks(w, y), InputError);  // not an amplitude spectrum
   y[2] = 2;
   std::vector<double> bad_w{1, 2, 2, 4, 5, 6};
   EXPECT_THROW(find_peaks(bad_w, y), InputError);

@@ -56,6 +56,26 @@ TEST(SineFit, UniformPathMatchesGeneralPathWithHarmonics) {
   EXPECT_NEAR(b.amplitude, b.harmonic_amplitudes[0], 0.0);
 }
 
+TEST(SineFit, ManyHarmonicsAndARaggedSampleCount) {
+  // Six harmonics (the run-time-sized path) on 403 samples (not a multiple of the SIMD width).
+  const double w = 7.0, dt = 2.0 * kPi / (7.0 * 32);
+  std::vector<double> x;
+  for (int i = 0; i < 403; ++i) {
+    double v = -0.5;
+    for (int k = 1; k <= 6; ++k) v += (0.1 * k) * std::sin(k * w * i * dt + 0.2 * k);
+    x.push_back(v);
+  }
+  const SineFit f = fit_sine_uniform(x, 0.0, dt, w, 6);
+  ASSERT_EQ(f.harmonic_amplitudes.size(), 6u);
+  for (int k = 1; k <= 6; ++k) {
+    EXPECT_NEAR(f.harmonic_amplitudes[k - 1], 0.1 * k, 1e-12) << "harmonic " << k;
+    EXPECT_NEAR(wrap(f.harmonic_phases[k - 1] - 0.2 * k), 0.0, 1e-11) << "harmonic " << k;
+  }
+  EXPECT_NEAR(f.offset, -0.5, 1e-12);
+  const SineFit three = fit_sine_uniform(std::span(x).first(403), 0.0, dt, w, 3);
+  EXPECT_NEAR(three.residual_rms, std::sqrt((0.16 + 0.25 + 0.36) / 2.0), 0.01);
+}
+
 TEST(SineFit, FundamentalOnlyFitReportsTheHarmonicAsResidual) {
   const double w = 1.0, dt = 2.0 * kPi / 50;
   std::vector<double> x;
