@@ -51,6 +51,15 @@ double rebound_ratio_pair(const dem::DemState& s, double approach) {
   return (s.particles.velocity[1].x() - s.particles.velocity[0].x()) / approach;
 }
 
+TEST(Tolerance, RelativeWithFloor) {
+  EXPECT_TRUE(near_relative("x", 1.004, 1.0, 5e-3));
+  EXPECT_FALSE(near_relative("x", 1.006, 1.0, 5e-3));
+  EXPECT_FALSE(near_relative("x", 1e-12, 0.0, 1e-3));
+  EXPECT_TRUE(near_relative("x", 1e-12, 0.0, 1e-3, 1e-11));
+  EXPECT_DOUBLE_EQ(relative_error(-2.2, -2.0), 0.1);
+  EXPECT_EQ(relative_error(3.0, 0.0), 3.0);
+}
+
 TEST(DampedHertzReference, ElasticLimitMatchesClosedForms) {
   // In units L, T: x_max = (5/4)^(2/5) and t_c = 2.868265699 (9/16)^(-1/5).
   const DampedHertzReference ref = damped_hertz_reference(1.0);
