@@ -1,0 +1,2 @@
+grainsweep_add_test(NAME test_io_hdf5 LABEL unit LIBS grainsweep_io
+  SOURCES test_h5_handle.cpp test_checkpoint.cpp test_snapshot.cpp test_table.cpp)
