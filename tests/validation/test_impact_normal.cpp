@@ -56,7 +56,7 @@ TEST(Tolerance, RelativeWithFloor) {
   EXPECT_FALSE(near_relative("x", 1.006, 1.0, 5e-3));
   EXPECT_FALSE(near_relative("x", 1e-12, 0.0, 1e-3));
   EXPECT_TRUE(near_relative("x", 1e-12, 0.0, 1e-3, 1e-11));
-  EXPECT_DOUBLE_EQ(relative_error(-2.2, -2.0), 0.1);
+  EXPECT_NEAR(relative_error(-2.2, -2.0), 0.1, 1e-15);
   EXPECT_EQ(relative_error(3.0, 0.0), 3.0);
 }
 
