@@ -9,7 +9,9 @@
 // the stored type is exactly that, so a round trip is bitwise.
 //
 // The Debian HDF5 build is not thread-safe: every entry point of the io layer that touches HDF5
-// holds lock_library() for its whole duration.
+// (checkpoint, snapshot, table) holds lock_library() for its whole duration. Code that uses the
+// handles and helpers below directly must hold it too, from before the first handle is made
+// until after the last one is gone.
 
 #include <hdf5.h>
 
