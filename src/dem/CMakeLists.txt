@@ -2,6 +2,7 @@ add_library(grainsweep_dem STATIC
   build/random_packing.cpp
   contact/contact_model.cpp
   neighbor/cell_grid.cpp
+  neighbor/contact_candidates.cpp
   neighbor/neighbor_list.cpp
   observe/observables.cpp
   stepper.cpp

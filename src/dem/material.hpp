@@ -13,14 +13,14 @@ namespace gs::dem {
 /// Collision damping: the user-facing parameter is the restitution coefficient e, because it is
 /// what an impact test measures and what LIGGGHTS takes as input. The paper states the loss
 /// coefficient beta = ln(e)/sqrt(ln^2(e) + pi^2) = 0.0163 (as a magnitude); inverting,
-/// e = exp(-pi beta / sqrt(1 - beta^2)) = 0.950097 for beta = 0.0163, which is our default.
+/// e = exp(-pi beta / sqrt(1 - beta^2)) = 0.9500746 for beta = 0.0163, which is our default.
 struct Material {
   Real youngs_modulus = 65e9;       ///< Y_g [Pa]
   Real poisson_ratio = 0.25;        ///< nu_g [-]
   Real density = 2500.0;            ///< rho_0 [kg/m^3]
   Real friction = 0.22;             ///< mu_s, Coulomb coefficient [-]
   Real rolling_friction = 0.01;     ///< mu_r, constant directional torque coefficient [-]
-  Real restitution = 0.9500970383;  ///< e [-], from beta = 0.0163 (see above)
+  Real restitution = 0.9500746065;  ///< e [-], from beta = 0.0163 (see above)
   Real air_damping = 1e-7;          ///< gamma_a, force -gamma_a v on every bead [kg/s]
 };
 
@@ -45,6 +45,10 @@ struct ContactConstants {
   Real friction = 0;          ///< mu_s [-]
   Real rolling_friction = 0;  ///< mu_r [-]
   Real air_damping = 0;       ///< gamma_a [kg/s]
+  /// k_t / k_n = 8 G* / (4/3 Y*) = 6 G*/Y*: both stiffnesses share sqrt(R* delta).
+  Real shear_to_normal = 0;
+  /// gamma_t / gamma_n = sqrt(S_t / S_n) = sqrt(4 G*/Y*).
+  Real tangential_damping_ratio = 0;
 };
 
 inline ContactConstants make_contact_constants(const Material& m) {
@@ -56,6 +60,8 @@ inline ContactConstants make_contact_constants(const Material& m) {
   c.friction = m.friction;
   c.rolling_friction = m.rolling_friction;
   c.air_damping = m.air_damping;
+  c.shear_to_normal = 6.0 * c.effective_shear / c.effective_youngs;
+  c.tangential_damping_ratio = std::sqrt(4.0 * c.effective_shear / c.effective_youngs);
   return c;
 }
 

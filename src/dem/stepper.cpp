@@ -11,6 +11,7 @@
 #include "dem/contact/contact_model.hpp"
 #include "dem/contact/mixing.hpp"
 #include "dem/integrate/velocity_verlet.hpp"
+#include "dem/neighbor/contact_candidates.hpp"
 #include "dem/neighbor/neighbor_list.hpp"
 #include "dem/walls/wall_motion.hpp"
 
@@ -18,8 +19,8 @@ namespace gs::dem {
 
 namespace {
 
-constexpr std::size_t kBeadBlock = 512;   // beads per task in the bead passes (fixed: see header)
-constexpr std::size_t kPairGrain = 2048;  // pairs per task; any value gives identical results
+constexpr std::size_t kBeadBlock = 512;  // beads per block of the reductions (fixed: see header)
+constexpr std::size_t kPairGrain = 64;   // beads per task of the pair pass; any value, same result
 
 std::size_t block_count(std::size_t n) {
   return (n + kBeadBlock - 1) / kBeadBlock;
@@ -59,6 +60,8 @@ void Stepper::prepare() {
     throw InputError(msg("dt = ", s.settings.dt, " s: the time step must be positive and finite"));
   if (s.settings.skin <= 0)
     throw InputError(msg("skin = ", s.settings.skin, " m: the Verlet skin must be positive"));
+  if (!(s.settings.contact_skin > 0))
+    throw InputError(msg("contact_skin = ", s.settings.contact_skin, " m: must be positive"));
   check_box_fits(s);
   if (s.wall_contacts.status[0].size() != n) s.wall_contacts.resize(n);
   const std::size_t blocks = block_count(n);
@@ -67,7 +70,31 @@ void Stepper::prepare() {
     block_wall_contacts_[w].assign(blocks, 0);
   }
   block_max_displacement_sq_.assign(blocks, 0);
+  block_max_candidate_displacement_sq_.assign(blocks, 0);
+  force_i_side_.assign(n, Vec3::Zero());
+  torque_i_side_.assign(n, Vec3::Zero());
+  // The material may have changed since the last call: all derived constants are recomputed.
+  constants_ = make_contact_constants(s.material);
+  wall_coefficients_.resize(n);
+  for (std::size_t k = 0; k < n; ++k)
+    wall_coefficients_[k] =
+        wall_coefficients(constants_, s.particles.radius[k], s.particles.mass[k]);
   if (!s.list_valid || s.position_at_build.size() != n) build_neighbor_list(s);
+  if (!(constants_.friction > 0)) {
+    // Without friction there is no tangential spring: a history left from an earlier run with
+    // friction must not survive to be counted by energy() or reused if friction returns.
+    std::fill(s.pairs.tangential_displacement.begin(), s.pairs.tangential_displacement.end(),
+              Vec3::Zero());
+    for (auto& h : s.wall_contacts.tangential_displacement)
+      std::fill(h.begin(), h.end(), Vec3::Zero());
+  }
+  rebuild_candidates();
+}
+
+void Stepper::rebuild_candidates() {
+  build_contact_candidates(state_, constants_, candidates_);
+  position_at_candidates_ = state_.particles.position;
+  ++timers_.candidate_rebuilds;
 }
 
 void Stepper::evaluate_forces() {
@@ -105,6 +132,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
   const std::size_t n = p.size();
   const Real dt = s.settings.dt;
   const Real half_skin_sq = 0.25 * s.settings.skin * s.settings.skin;
+  const Real half_margin_sq = 0.25 * s.settings.contact_margin() * s.settings.contact_margin();
   std::int64_t done = 0;
   for (; done < steps; ++done) {
     if (stop && stop->load(std::memory_order_relaxed)) break;
@@ -112,20 +140,29 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
       ScopedTimer timer(timing_, timers_.integrate);
       for (int w = 0; w < 2; ++w) advance_wall(s.walls[w], s.time, dt);
       for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
-        Real max_sq = 0;
+        Real max_sq = 0, max_candidate_sq = 0;
         for (std::size_t k = begin; k < end; ++k) {
           half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
                               p.torque[k], p.inv_mass[k], p.inv_inertia[k], dt);
           max_sq = std::max(max_sq, (p.position[k] - s.position_at_build[k]).squaredNorm());
+          max_candidate_sq = std::max(max_candidate_sq,
+                                      (p.position[k] - position_at_candidates_[k]).squaredNorm());
         }
         block_max_displacement_sq_[b] = max_sq;
+        block_max_candidate_displacement_sq_[b] = max_candidate_sq;
       });
     }
     const Real max_sq =
         *std::max_element(block_max_displacement_sq_.begin(), block_max_displacement_sq_.end());
+    const Real max_candidate_sq = *std::max_element(block_max_candidate_displacement_sq_.begin(),
+                                                    block_max_candidate_displacement_sq_.end());
     if (max_sq > half_skin_sq) {
       ScopedTimer timer(timing_, timers_.neighbor);
       build_neighbor_list(s);
+      rebuild_candidates();
+    } else if (max_candidate_sq > half_margin_sq) {
+      ScopedTimer timer(timing_, timers_.neighbor);
+      rebuild_candidates();
     }
     compute_forces<Model>(true);
     for (int w = 0; w < 2; ++w) update_servo(s.walls[w], w, s.box, dt);
@@ -140,45 +177,54 @@ void Stepper::compute_forces(bool second_half_kick) {
   DemState& s = state_;
   Particles& p = s.particles;
   PairContacts& pairs = s.pairs;
+  ContactCandidates& cand = candidates_;
   const std::size_t n = p.size();
-  const ContactConstants c = make_contact_constants(s.material);
+  const ContactConstants& c = constants_;
   const Real dt = s.settings.dt;
   const Real overlap_limit = s.settings.overlap_limit;
 
+  // Pair pass, parallel over beads i: each pair (i, j > i) adds its force and torque on i to a
+  // local sum in list order and stores what j receives; j's sums are gathered in the bead pass.
+  // Stored j-side values are subtracted there, so an open pair (stored +0) changes no bit.
   {
     ScopedTimer timer(timing_, timers_.pair_forces);
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, pairs.size(), kPairGrain), [&](const auto& range) {
-          for (std::size_t k = range.begin(); k != range.end(); ++k) {
-            const Index i = pairs.i[k], j = pairs.j[k];
-            const Vec3 d = s.box.minimum_image(p.position[i] - p.position[j]);
-            const Real ri = p.radius[i], rj = p.radius[j];
-            const Real r_sum = ri + rj;
-            const Real dist_sq = d.squaredNorm();
-            if (dist_sq >= r_sum * r_sum) {
-              if constexpr (Model::has_friction) pairs.tangential_displacement[k].setZero();
-              pairs.status[k] = ContactStatus::open;
-              pairs.force_on_i[k].setZero();
-              pairs.torque_on_i[k].setZero();
-              pairs.torque_on_j[k].setZero();
-              continue;
-            }
-            const Real dist = std::sqrt(dist_sq);
-            const Real overlap = r_sum - dist;
-            const Vec3 normal = d / dist;
-            const ContactResult r = evaluate_contact<Model>(
-                c, dt, normal, overlap, effective_radius(ri, rj),
-                effective_mass(p.mass[i], p.mass[j]), p.velocity[i] - p.velocity[j],
-                p.angular_velocity[i], p.angular_velocity[j], ri - 0.5 * overlap,
-                rj - 0.5 * overlap, effective_radius(ri, rj), pairs.tangential_displacement[k]);
-            pairs.status[k] = r.status;
-            pairs.force_on_i[k] = r.force;
-            pairs.torque_on_i[k] = r.torque_i;
-            pairs.torque_on_j[k] = r.torque_j;
-            if (overlap > overlap_limit * std::min(ri, rj))
-              fault_.store(true, std::memory_order_relaxed);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kPairGrain), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+        const Vec3 x_i = p.position[i], v_i = p.velocity[i], w_i = p.angular_velocity[i];
+        const Real r_i = p.radius[i];
+        Vec3 f_i = Vec3::Zero(), t_i = Vec3::Zero();
+        for (Index t = cand.first_of[i]; t < cand.first_of[i + 1]; ++t) {
+          const Index j = cand.j[t], k = cand.pair[t];
+          const ContactCoefficients& cc = cand.coefficients[t];
+          const Vec3 d = x_i - p.position[j] + s.box.image_offset(cand.shift[t]);
+          const Real dist_sq = d.squaredNorm();
+          if (dist_sq >= cc.radius_sum * cc.radius_sum) {
+            if constexpr (Model::has_friction) pairs.tangential_displacement[k].setZero();
+            pairs.status[k] = ContactStatus::open;
+            cand.force_on_j[t].setZero();
+            cand.torque_on_j[t].setZero();
+            continue;
           }
-        });
+          const Real dist = std::sqrt(dist_sq);
+          const Real overlap = cc.radius_sum - dist;
+          const Vec3 normal = d * (1.0 / dist);
+          const Real r_j = p.radius[j];
+          const ContactResult r = evaluate_contact<Model>(
+              c, cc, dt, normal, overlap, v_i - p.velocity[j], w_i, p.angular_velocity[j],
+              r_i - 0.5 * overlap, r_j - 0.5 * overlap, cc.rolling_lever,
+              pairs.tangential_displacement[k]);
+          pairs.status[k] = r.status;
+          f_i += r.force;
+          t_i += r.torque_i;
+          cand.force_on_j[t] = r.force;       // j receives -force
+          cand.torque_on_j[t] = -r.torque_j;  // j receives +torque_j
+          if (overlap > overlap_limit * std::min(r_i, r_j))
+            fault_.store(true, std::memory_order_relaxed);
+        }
+        force_i_side_[i] = f_i;
+        torque_i_side_[i] = t_i;
+      }
+    });
   }
 
   ScopedTimer timer(timing_, timers_.bead_pass);
@@ -188,15 +234,11 @@ void Stepper::compute_forces(bool second_half_kick) {
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
     for (std::size_t k = begin; k < end; ++k) {
-      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-      for (Index e = pairs.first_of[k]; e < pairs.first_of[k + 1]; ++e) {
-        f += pairs.force_on_i[e];
-        t += pairs.torque_on_i[e];
-      }
-      for (Index e = pairs.as_j_start[k]; e < pairs.as_j_start[k + 1]; ++e) {
-        const Index pair = pairs.as_j[e];
-        f -= pairs.force_on_i[pair];
-        t += pairs.torque_on_j[pair];
+      Vec3 f = force_i_side_[k], t = torque_i_side_[k];
+      for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
+        const Index entry = cand.as_j[e];
+        f -= cand.force_on_j[entry];
+        t -= cand.torque_on_j[entry];
       }
       const Real r = p.radius[k];
       for (int side = 0; side < 2; ++side) {
@@ -205,9 +247,10 @@ void Stepper::compute_forces(bool second_half_kick) {
         Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
         if (overlap > 0) {
           const Real lever = r - 0.5 * overlap;
-          const ContactResult res = evaluate_contact<Model>(
-              c, dt, Vec3(0, n_y, 0), overlap, r, p.mass[k], p.velocity[k] - wall_velocity[side],
-              p.angular_velocity[k], Vec3::Zero(), lever, 0.0, lever, xi);
+          const ContactResult res =
+              evaluate_contact<Model>(c, wall_coefficients_[k], dt, Vec3(0, n_y, 0), overlap,
+                                      p.velocity[k] - wall_velocity[side], p.angular_velocity[k],
+                                      Vec3::Zero(), lever, 0.0, lever, xi);
           f += res.force;
           t += res.torque_i;
           wall_force[side] -= res.force;
@@ -248,7 +291,6 @@ void Stepper::compute_forces(bool second_half_kick) {
   }
   if (fault_.exchange(false)) raise_numerical_error();
 }
-
 void Stepper::raise_numerical_error() const {
   const DemState& s = state_;
   const Particles& p = s.particles;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/material.hpp"
 #include "dem/state/dem_state.hpp"
 
 namespace gs::dem {
@@ -14,6 +15,7 @@ namespace gs::dem {
 /// Wall-clock split of the stepper's work, accumulated over its lifetime [s].
 struct StepperTimers {
   double integrate = 0, neighbor = 0, pair_forces = 0, bead_pass = 0;
+  std::int64_t candidate_rebuilds = 0;
 };
 
 class Stepper {
@@ -26,6 +28,9 @@ class Stepper {
   /// material changed between calls takes effect at the next call. Throws NumericalError naming
   /// the step, the bead and the quantity when the state becomes invalid.
   std::int64_t run(std::int64_t steps, const std::atomic<bool>* stop = nullptr);
+
+  /// The thin contact list of the last force evaluation (for benchmarks and tests).
+  const ContactCandidates& candidates() const { return candidates_; }
 
   /// Evaluates the forces of the current state without advancing time or contact history
   /// (what velocity Verlet needs before its first step).
@@ -43,6 +48,7 @@ class Stepper {
   template <class Model>
   void compute_forces(bool second_half_kick);
   void prepare();
+  void rebuild_candidates();
   void raise_numerical_error() const;
 
   DemState& state_;
@@ -50,10 +56,16 @@ class Stepper {
   tbb::task_arena arena_;
   bool timing_ = false;
   StepperTimers timers_;
+  ContactConstants constants_;
+  ContactCandidates candidates_;              // derived from state_.pairs, see contacts.hpp
+  std::vector<Vec3> position_at_candidates_;  // positions when candidates_ was built
+  std::vector<ContactCoefficients> wall_coefficients_;  // per bead
+  std::vector<Vec3> force_i_side_, torque_i_side_;      // per bead, sums over pairs (i, j>i)
   // Per-block partial results, reduced in block order (deterministic for any thread count).
   std::vector<Vec3> block_wall_force_[2];
   std::vector<Index> block_wall_contacts_[2];
   std::vector<Real> block_max_displacement_sq_;
+  std::vector<Real> block_max_candidate_displacement_sq_;
   std::atomic<bool> fault_{false};
 };
 

@@ -2,6 +2,7 @@
 // The simulation box: periodic in x and z with lengths lx, lz; y is bounded by the two walls.
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/types.hpp"
 
@@ -10,7 +11,10 @@ namespace gs::dem {
 class PeriodicBox {
  public:
   PeriodicBox() : PeriodicBox(1e-2, 1e-2) {}
-  PeriodicBox(Real lx, Real lz) : lx_(lx), lz_(lz), inv_lx_(1.0 / lx), inv_lz_(1.0 / lz) {}
+  PeriodicBox(Real lx, Real lz) : lx_(lx), lz_(lz), inv_lx_(1.0 / lx), inv_lz_(1.0 / lz) {
+    for (int sx = -1; sx <= 1; ++sx)
+      for (int sz = -1; sz <= 1; ++sz) offsets_[(sx + 1) * 3 + sz + 1] = Vec3(sx * lx, 0, sz * lz);
+  }
 
   Real lx() const { return lx_; }  ///< [m]
   Real lz() const { return lz_; }  ///< [m]
@@ -24,12 +28,23 @@ class PeriodicBox {
     return d;
   }
 
+  /// Code in [0, 9) of the periodic image that makes d = x_i - x_j + image_offset(code) the
+  /// minimum image of the separation d (stable between rebuilds of a list, since beads move less
+  /// than half a box in that time).
+  std::uint8_t image_code(const Vec3& d) const {
+    const int sx = -static_cast<int>(std::nearbyint(d.x() * inv_lx_));
+    const int sz = -static_cast<int>(std::nearbyint(d.z() * inv_lz_));
+    return static_cast<std::uint8_t>((sx + 1) * 3 + sz + 1);
+  }
+  const Vec3& image_offset(std::uint8_t code) const { return offsets_[code]; }
+
   /// Number of box lengths to subtract to bring x into [0, lx) (same for z).
   int wrap_count_x(Real x) const { return static_cast<int>(std::floor(x * inv_lx_)); }
   int wrap_count_z(Real z) const { return static_cast<int>(std::floor(z * inv_lz_)); }
 
  private:
   Real lx_, lz_, inv_lx_, inv_lz_;
+  Vec3 offsets_[9];
 };
 
 }  // namespace gs::dem

@@ -27,8 +27,9 @@ struct RandomPackingReport {
 std::int64_t small_bead_count(const RandomPackingSpec& spec);
 
 /// Appends the beads to state.particles (ids continue after existing ones; density from
-/// state.material). The sequence of sizes is shuffled and positions drawn from a counter-based
-/// generator, so a seed gives the same packing on any machine and thread count. Throws InputError
+/// state.material). Large beads are inserted first (random insertion then reaches a denser
+/// packing), positions are drawn from a counter-based generator, so a seed gives the same packing
+/// on any machine and thread count. Throws InputError
 /// when a bead cannot be placed (the slab is too full for random insertion, whose jamming limit is
 /// a packing fraction near 0.38).
 RandomPackingReport insert_random_packing(DemState& state, const RandomPackingSpec& spec);

@@ -3,6 +3,7 @@
 // terms a scene uses, so that an unused term costs nothing in the hot loop (the runtime choice is
 // made once per run, in the stepper, by std::visit over ModelVariant).
 
+#include <cmath>
 #include <variant>
 
 #include "core/types.hpp"
@@ -40,29 +41,32 @@ struct ContactResult {
 
 /// One touching contact. n points from the partner to i; v_rel = v_i - v_partner (centres);
 /// lever_i, lever_j = R - delta/2; rolling_lever per rolling_cdt.hpp; xi is the history (in/out).
+/// With k = cc.normal sqrt(delta) (= 4/3 Y* sqrt(R* delta)):
+///   F_n = k delta - gamma_n v_n,  gamma_n = cc.damping delta^(1/4)  (= -2 sqrt(5/6) beta
+///   sqrt(S_n m*)), k_t = (6 G*/Y*) k (= 8 G* sqrt(R* delta)), gamma_t = sqrt(4 G*/Y*) gamma_n.
 /// For a wall the partner's spin is zero and torque_j is meaningless.
 template <class Model>
-inline ContactResult evaluate_contact(const ContactConstants& c, Real dt, const Vec3& n,
-                                      Real overlap, Real r_eff, Real m_eff, const Vec3& v_rel,
+inline ContactResult evaluate_contact(const ContactConstants& c, const ContactCoefficients& cc,
+                                      Real dt, const Vec3& n, Real overlap, const Vec3& v_rel,
                                       const Vec3& omega_i, const Vec3& omega_j, Real lever_i,
                                       Real lever_j, Real rolling_lever, Vec3& xi) {
-  const HertzNormal hertz = hertz_normal(c.effective_youngs, r_eff, overlap);
+  const HertzNormal hertz = hertz_normal_from_coefficient(cc.normal, overlap);
   const Real v_n = v_rel.dot(n);
   Real normal_force = hertz.force;
+  Real gamma_n = 0;
   if constexpr (Model::has_damping) {
-    const Real s_n = 2.0 * c.effective_youngs * hertz.sqrt_r_delta;
-    normal_force -= damping_coefficient(c.damping_factor, s_n, m_eff) * v_n;
+    gamma_n = cc.damping * std::sqrt(hertz.sqrt_r_delta);
+    normal_force -= gamma_n * v_n;
   }
   ContactResult out{normal_force * n, Vec3::Zero(), Vec3::Zero(), ContactStatus::sticking};
 
   if constexpr (Model::has_friction) {
     const Vec3 v_t = v_rel - v_n * n;
     const Vec3 v_t_rel = v_t - (lever_i * omega_i + lever_j * omega_j).cross(n);
-    const Real s_t = 8.0 * c.effective_shear * hertz.sqrt_r_delta;
-    Real gamma_t = 0;
-    if constexpr (Model::has_damping) gamma_t = damping_coefficient(c.damping_factor, s_t, m_eff);
+    const Real k_t = c.shear_to_normal * hertz.stiffness;
+    const Real gamma_t = c.tangential_damping_ratio * gamma_n;
     const TangentialResult t = tangential_history<Model::has_damping>(
-        xi, v_t_rel, n, dt, s_t, gamma_t, c.friction, normal_force);
+        xi, v_t_rel, n, dt, k_t, gamma_t, c.friction, normal_force);
     out.force += t.force;
     const Vec3 arm = n.cross(t.force);
     out.torque_i = -lever_i * arm;

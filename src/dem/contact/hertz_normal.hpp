@@ -27,6 +27,16 @@ inline HertzNormal hertz_normal(Real effective_youngs, Real effective_radius, Re
   return h;
 }
 
+/// The same from the contact's precomputed coefficient c = 4/3 Y* sqrt(R*) (mixing.hpp):
+/// k_n = c sqrt(delta). `sqrt_r_delta` then holds sqrt(delta), which the damping reuses.
+inline HertzNormal hertz_normal_from_coefficient(Real coefficient, Real overlap) {
+  HertzNormal h;
+  h.sqrt_r_delta = std::sqrt(overlap);
+  h.stiffness = coefficient * h.sqrt_r_delta;
+  h.force = h.stiffness * overlap;
+  return h;
+}
+
 /// Elastic energy stored in a Hertz contact: U = 8/15 Y* sqrt(R*) delta^(5/2) = 2/5 k_n delta^2.
 inline Real hertz_energy(Real effective_youngs, Real effective_radius, Real overlap) {
   return (8.0 / 15.0) * effective_youngs * std::sqrt(effective_radius) * std::pow(overlap, 2.5);

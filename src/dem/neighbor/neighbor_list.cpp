@@ -54,15 +54,6 @@ void carry_history(const PairContacts& old_pairs, PairContacts& pairs, std::size
   });
 }
 
-void build_incidence(PairContacts& pairs, std::size_t n) {
-  pairs.as_j_start.assign(n + 1, 0);
-  for (Index j : pairs.j) ++pairs.as_j_start[j + 1];
-  for (std::size_t p = 0; p < n; ++p) pairs.as_j_start[p + 1] += pairs.as_j_start[p];
-  pairs.as_j.resize(pairs.size());
-  std::vector<Index> fill(pairs.as_j_start.begin(), pairs.as_j_start.end() - 1);
-  for (std::size_t k = 0; k < pairs.size(); ++k) pairs.as_j[fill[pairs.j[k]]++] = Index(k);
-}
-
 }  // namespace
 
 Real interaction_range(const DemState& s) {
@@ -125,10 +116,6 @@ void build_neighbor_list(DemState& s) {
               Index(i));
 
   carry_history(old_pairs, pairs, n);
-  build_incidence(pairs, n);
-  pairs.force_on_i.assign(pairs.size(), Vec3::Zero());
-  pairs.torque_on_i.assign(pairs.size(), Vec3::Zero());
-  pairs.torque_on_j.assign(pairs.size(), Vec3::Zero());
 
   s.position_at_build = x;
   s.list_valid = true;

@@ -17,10 +17,10 @@ EnergyBreakdown energy(const DemState& s) {
     e.translational += 0.5 * p.mass[k] * p.velocity[k].squaredNorm();
     e.rotational += 0.5 / p.inv_inertia[k] * p.angular_velocity[k].squaredNorm();
   }
-  auto add_contact = [&](Real r_eff, Real overlap, const Vec3& xi) {
+  auto add_contact = [&](Real r_eff, Real overlap, const Vec3* xi) {
     e.normal_elastic += hertz_energy(c.effective_youngs, r_eff, overlap);
     const Real k_t = 8.0 * c.effective_shear * std::sqrt(r_eff * overlap);
-    e.tangential_elastic += 0.5 * k_t * xi.squaredNorm();
+    if (xi) e.tangential_elastic += 0.5 * k_t * xi->squaredNorm();
   };
   for (std::size_t k = 0; k < s.pairs.size(); ++k) {
     const Index i = s.pairs.i[k], j = s.pairs.j[k];
@@ -28,14 +28,15 @@ EnergyBreakdown energy(const DemState& s) {
         p.radius[i] + p.radius[j] - s.box.minimum_image(p.position[i] - p.position[j]).norm();
     if (overlap > 0)
       add_contact(effective_radius(p.radius[i], p.radius[j]), overlap,
-                  s.pairs.tangential_displacement[k]);
+                  &s.pairs.tangential_displacement[k]);
   }
   for (int side = 0; side < 2; ++side)
     for (std::size_t k = 0; k < p.size(); ++k) {
       const Real overlap =
           p.radius[k] - inward_normal_y(side) * (p.position[k].y() - s.walls[side].y);
-      if (overlap > 0 && !s.wall_contacts.tangential_displacement[side].empty())
-        add_contact(p.radius[k], overlap, s.wall_contacts.tangential_displacement[side][k]);
+      // Before the first run the wall histories do not exist yet: only the Hertz part counts.
+      const auto& history = s.wall_contacts.tangential_displacement[side];
+      if (overlap > 0) add_contact(p.radius[k], overlap, history.empty() ? nullptr : &history[k]);
     }
   return e;
 }

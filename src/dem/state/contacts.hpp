@@ -1,10 +1,18 @@
 #pragma once
-// Persistent contact storage: the Verlet pair list with per-pair tangential history, and the
-// bead-wall contacts (one slot per bead and wall).
+// Contact storage at two levels, both sorted by (i, j) with i < j (slot indices):
 //
-// Sign rule: a pair is stored once with i < j (slot indices). Its history xi is the tangential
-// displacement of bead i relative to bead j at the contact point, so the tangential force on i is
-// -k_t xi. Should a reordering of slots ever swap the roles of i and j, xi must be negated.
+//  * PairContacts, the Verlet list: every pair closer than r_i + r_j + skin at its build. It owns
+//    the persistent per-pair data (tangential history, status) and is rebuilt when a bead has
+//    moved more than skin/2.
+//  * ContactCandidates, the thin list: the pairs of the Verlet list closer than
+//    r_i + r_j + contact_skin at its build, with the per-pair constants the force loop needs laid
+//    out contiguously. It is derived (rebuilt from the Verlet list when a bead has moved more than
+//    contact_skin/2), so the force loop streams nearly only touching pairs, whose touching branch
+//    is then well predicted. In a dense packing at rest this removes about a third of the pairs.
+//
+// Sign rule: the history xi of pair (i, j) is the tangential displacement of bead i relative to
+// bead j at the contact point, so the tangential force on i is -k_t xi. Should a reordering of
+// slots ever swap i and j, xi must be negated.
 
 #include <cstdint>
 #include <vector>
@@ -16,24 +24,41 @@ namespace gs::dem {
 enum class ContactStatus : std::uint8_t { open = 0, sticking = 1, slipping = 2 };
 
 struct PairContacts {
-  // The list, sorted by (i, j); rebuilt when a bead has moved more than half the skin.
   std::vector<Index> i;
   std::vector<Index> j;
   std::vector<Vec3> tangential_displacement;  ///< history xi [m], zero while open
   std::vector<ContactStatus> status;          ///< of the last force evaluation
-  // first_of[p] .. first_of[p+1]: the pairs whose i is p (CSR, size n+1).
+  /// first_of[p] .. first_of[p+1]: the pairs whose i is p (CSR, size n+1).
   std::vector<Index> first_of;
-  // as_j_start[p] .. as_j_start[p+1]: entries of as_j listing, in increasing order, the pairs
-  // whose j is p. Together with first_of this fixes the order in which a bead's pair
-  // contributions are summed, which is what makes results independent of the thread count.
-  std::vector<Index> as_j_start;
-  std::vector<Index> as_j;
-  // Per-step results of each pair, written by the pair pass and gathered by the bead pass.
-  std::vector<Vec3> force_on_i;   ///< force on i; j receives the opposite [N]
-  std::vector<Vec3> torque_on_i;  ///< [N m]
-  std::vector<Vec3> torque_on_j;  ///< [N m]
 
   std::size_t size() const { return i.size(); }
+};
+
+/// Constants of one bead-bead (or bead-wall) contact that depend only on the two beads, so that
+/// the force loop needs three square roots per contact (distance, delta^(1/2), delta^(1/4)).
+struct ContactCoefficients {
+  Real radius_sum;     ///< r_i + r_j [m] (bead-wall: r_i)
+  Real normal;         ///< 4/3 Y* sqrt(R*): F_n,el = normal * delta^(3/2) [N/m^(3/2)]
+  Real damping;        ///< -2 sqrt(5/6) beta sqrt(2 Y* sqrt(R*) m*): gamma_n = damping delta^(1/4)
+  Real rolling_lever;  ///< R* [m] (bead-wall: unused, the lever is r - delta/2)
+};
+
+struct ContactCandidates {
+  std::vector<Index> pair;          ///< index into PairContacts, increasing
+  std::vector<Index> j;             ///< partner of the pair's i
+  std::vector<std::uint8_t> shift;  ///< periodic image of j, see PeriodicBox::image_offset
+  std::vector<ContactCoefficients> coefficients;
+  /// first_of[p] .. first_of[p+1]: candidates whose i is p; as_j_start/as_j: candidates whose j is
+  /// p, in increasing order. These fix the order of every bead's force sum, which is what makes
+  /// results independent of the thread count.
+  std::vector<Index> first_of;
+  std::vector<Index> as_j_start;
+  std::vector<Index> as_j;
+  // Per-step results for the j side (the i side is summed on the fly).
+  std::vector<Vec3> force_on_j;   ///< [N]
+  std::vector<Vec3> torque_on_j;  ///< [N m]
+
+  std::size_t size() const { return pair.size(); }
 };
 
 /// Wall indices: the bottom wall's normal is +y, the top wall's -y.

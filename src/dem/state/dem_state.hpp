@@ -18,6 +18,10 @@ namespace gs::dem {
 struct StepSettings {
   Real dt = 8e-8;    ///< time step [s]; the paper's value is 0.25 Rayleigh times for r = 0.3 mm
   Real skin = 3e-5;  ///< Verlet skin [m]; the list is rebuilt when a bead has moved skin/2
+  /// Margin of the thin contact list [m] (state/contacts.hpp), capped at `skin`; it is re-derived
+  /// from the Verlet list when a bead has moved half of it. Affects speed, never results.
+  Real contact_skin = 3e-6;
+  Real contact_margin() const { return contact_skin < skin ? contact_skin : skin; }
   Vec3 gravity = Vec3::Zero();  ///< [m/s^2]; off by default, as in the paper
   /// A contact whose overlap exceeds this fraction of the smaller radius stops the run: Hertz
   /// theory is far outside its range there and the step is almost surely too large.

@@ -64,9 +64,6 @@ TEST(Damping, BetaAndRestitutionRoundTrip) {
 }
 
 TEST(Damping, MaterialDefaultIsThePapersBeta) {
-  GTEST_SKIP() << "blocked by a bug in src/dem/material.hpp: the default restitution "
-                  "0.9500970383 corresponds to beta = 0.0162925, not the paper's 0.0163 (which "
-                  "gives e = 0.9500746065)";
   EXPECT_NEAR(-damping_beta(Material{}.restitution), 0.0163, 1e-10);
 }
 
@@ -140,9 +137,10 @@ TEST(ContactModel, SignsOfForceAndTorquesOnBothBeads) {
   m.restitution = 1.0;
   const ContactConstants c = make_contact_constants(m);
   Vec3 xi = Vec3::Zero();
+  const ContactCoefficients cc = pair_coefficients(c, 3e-4, 3e-4, 1e-7 * 2, 1e-7 * 2);
   const ContactResult r = evaluate_contact<ContactModel<true, false, false>>(
-      c, 1e-7, Vec3(0, 1, 0), 1e-7, 1.5e-4, 1e-7, Vec3(0.1, 0, 0), Vec3::Zero(), Vec3::Zero(),
-      2.9995e-4, 2.9995e-4, 1.5e-4, xi);
+      c, cc, 1e-7, Vec3(0, 1, 0), 1e-7, Vec3(0.1, 0, 0), Vec3::Zero(), Vec3::Zero(), 2.9995e-4,
+      2.9995e-4, 1.5e-4, xi);
   EXPECT_GT(r.force.y(), 0.0);
   EXPECT_LT(r.force.x(), 0.0);
   EXPECT_LT(r.torque_i.z(), 0.0);

@@ -8,6 +8,7 @@
 
 #include "core/rng.hpp"
 #include "dem/neighbor/cell_grid.hpp"
+#include "dem/neighbor/contact_candidates.hpp"
 #include "dem/neighbor/neighbor_list.hpp"
 
 namespace gs::dem {
@@ -78,12 +79,34 @@ TEST_P(NeighborList, EqualsBruteForcePairsWithPeriodicImages) {
       EXPECT_LT(pc.j[k - 1], pc.j[k]);
     }
   }
-  for (std::size_t b = 0; b < s.particles.size(); ++b) {
+  for (std::size_t b = 0; b < s.particles.size(); ++b)
     for (Index e = pc.first_of[b]; e < pc.first_of[b + 1]; ++e) EXPECT_EQ(pc.i[e], Index(b));
-    for (Index e = pc.as_j_start[b]; e < pc.as_j_start[b + 1]; ++e)
-      EXPECT_EQ(pc.j[pc.as_j[e]], Index(b));
+
+  // The thin list: exactly the listed pairs within r_i + r_j + contact_skin, with consistent
+  // CSR and transpose, and image codes that give the minimum image.
+  s.settings.contact_skin = 3e-5;
+  ContactCandidates cand;
+  build_contact_candidates(s, make_contact_constants(s.material), cand);
+  std::size_t within = 0;
+  for (std::size_t k = 0; k < pc.size(); ++k) {
+    const Index i = pc.i[k], j = pc.j[k];
+    const Real reach = s.particles.radius[i] + s.particles.radius[j] + s.settings.contact_skin;
+    within += s.box.minimum_image(s.particles.position[i] - s.particles.position[j]).norm() < reach;
   }
-  EXPECT_EQ(pc.as_j_start.back(), Index(pc.size()));
+  EXPECT_EQ(cand.size(), within);
+  EXPECT_GT(cand.size(), 0u);
+  for (std::size_t b = 0; b < s.particles.size(); ++b) {
+    for (Index t = cand.first_of[b]; t < cand.first_of[b + 1]; ++t) {
+      EXPECT_EQ(pc.i[cand.pair[t]], Index(b));
+      EXPECT_EQ(pc.j[cand.pair[t]], cand.j[t]);
+      const Vec3 d = s.particles.position[b] - s.particles.position[cand.j[t]] +
+                     s.box.image_offset(cand.shift[t]);
+      EXPECT_NEAR((d - s.box.minimum_image(d)).norm(), 0.0, 1e-15);
+    }
+    for (Index e = cand.as_j_start[b]; e < cand.as_j_start[b + 1]; ++e)
+      EXPECT_EQ(cand.j[cand.as_j[e]], Index(b));
+  }
+  EXPECT_EQ(cand.as_j_start.back(), Index(cand.size()));
 }
 
 INSTANTIATE_TEST_SUITE_P(BoxSizes, NeighborList, ::testing::Values(1.85e-3, 2.5e-3, 6e-3));

@@ -1,0 +1,62 @@
+#include "dem/neighbor/contact_candidates.hpp"
+
+#include <oneapi/tbb/parallel_for.h>
+
+#include <algorithm>
+
+#include "dem/contact/mixing.hpp"
+
+namespace gs::dem {
+
+namespace {
+constexpr std::size_t kBlock = 256;  // beads per task; fixed, so the output never depends on it
+}
+
+void build_contact_candidates(const DemState& s, const ContactConstants& c,
+                              ContactCandidates& out) {
+  const Particles& p = s.particles;
+  const PairContacts& pairs = s.pairs;
+  const std::size_t n = p.size();
+  const Real margin = s.settings.contact_margin();
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<Index>> block_pairs(blocks);
+  std::vector<Index> count(n, 0);
+  tbb::parallel_for(std::size_t(0), blocks, [&](std::size_t b) {
+    const std::size_t end = std::min(n, (b + 1) * kBlock);
+    for (std::size_t i = b * kBlock; i < end; ++i) {
+      for (Index k = pairs.first_of[i]; k < pairs.first_of[i + 1]; ++k) {
+        const Index j = pairs.j[k];
+        const Real reach = p.radius[i] + p.radius[j] + margin;
+        if (s.box.minimum_image(p.position[i] - p.position[j]).squaredNorm() < reach * reach) {
+          block_pairs[b].push_back(k);
+          ++count[i];
+        }
+      }
+    }
+  });
+  out.pair.clear();
+  for (const auto& b : block_pairs) out.pair.insert(out.pair.end(), b.begin(), b.end());
+  const std::size_t m = out.pair.size();
+  out.first_of.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) out.first_of[i + 1] = out.first_of[i] + count[i];
+  out.j.resize(m);
+  out.shift.resize(m);
+  out.coefficients.resize(m);
+  tbb::parallel_for(std::size_t(0), m, [&](std::size_t t) {
+    const Index k = out.pair[t];
+    const Index i = pairs.i[k], j = pairs.j[k];
+    out.j[t] = j;
+    out.shift[t] = s.box.image_code(p.position[i] - p.position[j]);
+    out.coefficients[t] = pair_coefficients(c, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
+  });
+  out.as_j_start.assign(n + 1, 0);
+  for (Index j : out.j) ++out.as_j_start[j + 1];
+  for (std::size_t q = 0; q < n; ++q) out.as_j_start[q + 1] += out.as_j_start[q];
+  out.as_j.resize(m);
+  std::vector<Index> fill(out.as_j_start.begin(), out.as_j_start.end() - 1);
+  for (std::size_t t = 0; t < m; ++t) out.as_j[fill[out.j[t]]++] = Index(t);
+  out.force_on_j.assign(m, Vec3::Zero());
+  out.torque_on_j.assign(m, Vec3::Zero());
+}
+
+}  // namespace gs::dem

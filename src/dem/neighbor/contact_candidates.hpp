@@ -1,0 +1,16 @@
+#pragma once
+// The thin contact list derived from the Verlet list (see state/contacts.hpp).
+
+#include <vector>
+
+#include "dem/state/dem_state.hpp"
+
+namespace gs::dem {
+
+/// Rebuilds `out` from state.pairs: the pairs closer than r_i + r_j + settings.contact_margin()
+/// now, with their image codes, per-pair constants and the summation order (CSR by i, transpose by
+/// j). Must run inside the caller's task arena. Deterministic for any thread count.
+void build_contact_candidates(const DemState& state, const ContactConstants& constants,
+                              ContactCandidates& out);
+
+}  // namespace gs::dem
