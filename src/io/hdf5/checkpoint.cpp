@@ -101,13 +101,6 @@ void write_pairs(const h5::Group& root, const PairContacts& pairs) {
   h5::write_vectors(g, "tangential_displacement", pairs.tangential_displacement);
   h5::write_array<std::uint8_t>(g, "status", to_bytes(pairs.status));
   h5::write_array<Index>(g, "first_of", pairs.first_of);
-  h5::write_array<Index>(g, "as_j_start", pairs.as_j_start);
-  h5::write_array<Index>(g, "as_j", pairs.as_j);
-  // Per-step scratch, overwritten before it is read; stored anyway so that a restored state is
-  // a byte-for-byte copy, which makes the round-trip test a plain comparison.
-  h5::write_vectors(g, "force_on_i", pairs.force_on_i);
-  h5::write_vectors(g, "torque_on_i", pairs.torque_on_i);
-  h5::write_vectors(g, "torque_on_j", pairs.torque_on_j);
 }
 
 void write_walls(const h5::Group& root, const DemState& s) {
@@ -231,11 +224,6 @@ void read_pairs(const h5::Group& root, PairContacts& pairs) {
   pairs.tangential_displacement = h5::read_vectors<Vec3>(g, "tangential_displacement", m);
   pairs.status = to_status(h5::read_array<std::uint8_t>(g, "status", m));
   pairs.first_of = h5::read_array<Index>(g, "first_of");
-  pairs.as_j_start = h5::read_array<Index>(g, "as_j_start");
-  pairs.as_j = h5::read_array<Index>(g, "as_j", m);
-  pairs.force_on_i = h5::read_vectors<Vec3>(g, "force_on_i", m);
-  pairs.torque_on_i = h5::read_vectors<Vec3>(g, "torque_on_i", m);
-  pairs.torque_on_j = h5::read_vectors<Vec3>(g, "torque_on_j", m);
 }
 
 void read_walls(const h5::Group& root, DemState& s) {

@@ -13,7 +13,7 @@
 namespace gs::io {
 
 /// Schema version written to and required from the root attribute "schema_version".
-inline constexpr std::int64_t kCheckpointSchemaVersion = 1;
+inline constexpr std::int64_t kCheckpointSchemaVersion = 2;
 
 /// Writes `state` to `path` atomically (via "<path>.tmp" and a rename, so an existing file at
 /// `path` survives any failure). `extra` is protocol-level state (a progress counter, a stage

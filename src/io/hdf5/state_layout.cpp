@@ -63,20 +63,13 @@ void check_pairs(const PairContacts& pairs, std::size_t n, const LayoutCheck& ch
   check.size("pairs.j", pairs.j.size(), count);
   check.size("pairs.tangential_displacement", pairs.tangential_displacement.size(), count);
   check.size("pairs.status", pairs.status.size(), count);
-  check.size("pairs.as_j", pairs.as_j.size(), count);
-  check.size("pairs.force_on_i", pairs.force_on_i.size(), count);
-  check.size("pairs.torque_on_i", pairs.torque_on_i.size(), count);
-  check.size("pairs.torque_on_j", pairs.torque_on_j.size(), count);
   check.statuses("pairs.status", pairs.status);
   if (pairs.first_of.empty()) {
-    check.size("pairs.as_j_start (no list built)", pairs.as_j_start.size(), 0);
     check.size("pairs.i (no list built)", count, 0);
     return;
   }
   check.size("pairs.first_of", pairs.first_of.size(), n + 1);
-  check.size("pairs.as_j_start", pairs.as_j_start.size(), n + 1);
   check.offsets("pairs.first_of", pairs.first_of, count);
-  check.offsets("pairs.as_j_start", pairs.as_j_start, count);
   for (std::size_t row = 0; row < n; ++row) {
     for (Index k = pairs.first_of[row]; k < pairs.first_of[row + 1]; ++k) {
       if (pairs.i[k] != Index(row))
@@ -87,13 +80,6 @@ void check_pairs(const PairContacts& pairs, std::size_t n, const LayoutCheck& ch
         check.fail("pairs.j[", k, "] = ", j, " is outside (i, N) = (", row, ", ", n, ")");
       if (k > pairs.first_of[row] && j <= pairs.j[k - 1])
         check.fail("pairs.j is not strictly increasing within row ", row, " at pair ", k);
-    }
-    for (Index e = pairs.as_j_start[row]; e < pairs.as_j_start[row + 1]; ++e) {
-      const Index pair = pairs.as_j[e];
-      if (pair < 0 || std::size_t(pair) >= count || pairs.j[pair] != Index(row))
-        check.fail("pairs.as_j[", e, "] = ", pair, " is not a pair whose j is ", row);
-      if (e > pairs.as_j_start[row] && pair <= pairs.as_j[e - 1])
-        check.fail("pairs.as_j is not increasing within bead ", row, " at entry ", e);
     }
   }
 }

@@ -12,10 +12,9 @@ namespace gs::io {
 
 /// Throws InputError "<context>: <what is inconsistent>" unless:
 ///  - every particle array has the size N of particles.position;
-///  - the pair list is either empty (first_of, as_j_start empty, no pairs) or a valid CSR list:
-///    first_of and as_j_start of size N+1 running from 0 to P, i[k] the row of pair k,
-///    i < j < N with j strictly increasing within a row, as_j listing each pair under its j in
-///    increasing order, and all per-pair arrays of size P;
+///  - the pair list is either empty (first_of empty, no pairs) or a valid CSR list: first_of of
+///    size N+1 running from 0 to P, i[k] the row of pair k, i < j < N with j strictly increasing
+///    within a row, and all per-pair arrays of size P;
 ///  - a list marked valid whose build positions have size N (the stepper then uses it as is)
 ///    is non-empty in the CSR sense (first_of of size N+1);
 ///  - the wall-contact arrays all have size 0 or N;

@@ -346,7 +346,9 @@ TEST(Checkpoint, OtherSchemaVersionThrows) {
     H5Fclose(f);
   }
   const std::string message = error_of(path);
-  EXPECT_NE(message.find("schema version 2"), std::string::npos) << message;
+  EXPECT_NE(message.find("schema version " + std::to_string(kCheckpointSchemaVersion + 1)),
+            std::string::npos)
+      << message;
   EXPECT_NE(message.find(path), std::string::npos) << message;
 }
 
@@ -477,12 +479,12 @@ TEST(CheckpointAtomic, InconsistentStateIsRefusedBeforeWriting) {
   write_checkpoint(path, test::make_packing());
   const std::vector<char> before = read_bytes(path);
   DemState broken = compacted();
-  broken.pairs.as_j.pop_back();
+  broken.pairs.status.pop_back();
   try {
     write_checkpoint(path, broken);
     ADD_FAILURE() << "an inconsistent state was written";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("pairs.as_j"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pairs.status"), std::string::npos) << e.what();
   }
   EXPECT_EQ(read_bytes(path), before);
   EXPECT_FALSE(std::filesystem::exists(temporary_path(path)));

@@ -69,7 +69,9 @@ class Snapshot : public testing::Test {
   void TearDown() override {
     if (file_ >= 0) H5Fclose(file_);
   }
-  ScratchDir dir_{"snapshot"};
+  // One directory per test: ctest runs the cases of this fixture in parallel processes.
+  ScratchDir dir_{std::string("snapshot_") +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name()};
   std::string path_ = dir_.file("frame.h5");
   std::unique_lock<std::recursive_mutex> lock_;
   hid_t file_ = -1;

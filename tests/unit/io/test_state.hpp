@@ -127,11 +127,6 @@ inline std::vector<std::string> differences(const dem::DemState& a, const dem::D
   GS_COMPARE(pairs.tangential_displacement);
   GS_COMPARE(pairs.status);
   GS_COMPARE(pairs.first_of);
-  GS_COMPARE(pairs.as_j_start);
-  GS_COMPARE(pairs.as_j);
-  GS_COMPARE(pairs.force_on_i);
-  GS_COMPARE(pairs.torque_on_i);
-  GS_COMPARE(pairs.torque_on_j);
   for (int w = 0; w < 2; ++w) {
     const std::string side = w ? " (top)" : " (bottom)";
     const std::size_t before = out.size();
