@@ -134,8 +134,12 @@ void cycles(const CyclesOptions& o) {
   // The analysis wants both signs positive in compression: eps_yy is negative there.
   std::vector<double> compressive_strain(comp.strain.size());
   for (std::size_t k = 0; k < comp.strain.size(); ++k) compressive_strain[k] = -comp.strain[k];
+  // Periodic x and z hold the lateral strain at zero, so the compression slope is the uniaxial
+  // (P-wave) modulus K + 4G/3; the paper's Eq. (6) prints 3Y(1-nu)/(1+nu) for it, which equals
+  // 3K(1-nu)/(1+nu) = K + 4G/3 with K in place of Y. Both readings are printed.
   const analysis::ElasticModuli m =
-      analysis::elastic_moduli({compressive_strain, comp.stress}, {shear.strain, shear.stress});
+      analysis::elastic_moduli({compressive_strain, comp.stress}, {shear.strain, shear.stress},
+                               analysis::CompressionRelation::UniaxialStrain);
   std::printf("compression: leg %.4e s, v_lid %.4e m/s, I %.2e, %lld steps, %.1f s wall\n",
               comp.leg_time, comp.lid_speed, comp.inertial_number,
               static_cast<long long>(comp.report.steps), comp.report.wall_seconds);
@@ -145,8 +149,17 @@ void cycles(const CyclesOptions& o) {
   std::printf("slopes: compression %.5e Pa (hysteresis %.3f), shear %.5e Pa (hysteresis %.3f)\n",
               m.compression.slope, m.compression.hysteresis_ratio, m.shear.slope,
               m.shear.hysteresis_ratio);
-  std::printf("Y = %.5e Pa, nu = %.4f, K = %.5e Pa, G = %.5e Pa\n", m.young, m.poisson, m.bulk,
-              m.shear_modulus);
+  std::printf("uniaxial-strain reading: Y = %.5e Pa, nu = %.4f, K = %.5e Pa, G = %.5e Pa\n",
+              m.young, m.poisson, m.bulk, m.shear_modulus);
+  try {
+    const analysis::ElasticModuli printed =
+        analysis::elastic_moduli({compressive_strain, comp.stress}, {shear.strain, shear.stress},
+                                 analysis::CompressionRelation::PaperAsWritten);
+    std::printf("paper's Eq. (6) as printed: Y = %.5e Pa, nu = %.4f, K = %.5e Pa, G = %.5e Pa\n",
+                printed.young, printed.poisson, printed.bulk, printed.shear_modulus);
+  } catch (const InputError& e) {
+    std::printf("paper's Eq. (6) as printed: no physical solution (%s)\n", e.what());
+  }
 }
 
 struct SweepOptions {
