@@ -166,7 +166,7 @@ struct SweepOptions {
   std::string sample = "sample.h5";
   double amplitude = 1e-7, from = 2e4, to = 2.5e5;
   int count = 40, periods = 30, averaging = 20, samples = 50, threads = 2;
-  double friction = -1, stress = 0;
+  double friction = -1, stress = 0, servo_gain = protocols::AcStepParams{}.servo.gain_p;
 };
 
 void sweep(const SweepOptions& o) {
@@ -178,6 +178,7 @@ void sweep(const SweepOptions& o) {
   p.periods = o.periods;
   p.averaging_periods = o.averaging;
   p.samples_per_period = o.samples;
+  p.servo.gain_p = o.servo_gain;
   std::vector<double> omegas;
   for (int k = 0; k < o.count; ++k)
     omegas.push_back(o.from + (o.to - o.from) * k / std::max(1, o.count - 1));
@@ -257,6 +258,8 @@ void add_protocol_command(CLI::App& app) {
   sw->add_option("--samples", w->samples, "Samples per period")->capture_default_str();
   sw->add_option("--friction", w->friction, "Override mu_s for the sweep");
   sw->add_option("--stress", w->stress, "Bottom servo target [Pa] (default: the sample's)");
+  sw->add_option("--servo-gain", w->servo_gain, "Bottom servo k_p during the drive")
+      ->capture_default_str();
   sw->add_option("--threads,-j", w->threads)->capture_default_str();
   sw->callback([w] { sweep(*w); });
 }

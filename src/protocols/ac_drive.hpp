@@ -26,7 +26,13 @@ struct AcStepParams {
   int averaging_periods = 60;   ///< N' (paper); the analysis uses the last N' periods
   int samples_per_period = 50;  ///< (paper)
   ProbeLayout probe;
-  ServoSettings servo;
+  /// The bottom servo must only hold the mean stress. A servo wall moves at v = k_p v_max
+  /// (delta sigma / sigma_t), i.e. it is a dashpot of impedance sigma_t / (k_p v_max); with the
+  /// preparation's k_p = 0.02, v_max = 6 m/s that is ~8e5 Pa s/m at 100 kPa, close to the
+  /// packing's rho c ~ 7e5 Pa s/m: the wall would absorb the waves and no resonance would form.
+  /// k_p = 3e-4 puts the servo's corner frequency (M k_p v_max / (l_y sigma_t)) below the
+  /// paper's lowest drive, so the bottom wall is dynamically clamped.
+  ServoSettings servo{6.0, 3e-4, 0.0};
 };
 
 /// One frequency step's samples; every vector has one entry per sample.
