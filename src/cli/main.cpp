@@ -7,7 +7,9 @@
 
 #include "cli/bench_command.hpp"
 #include "cli/protocol_command.hpp"
+#include "cli/run_command.hpp"
 #include "cli/scene_command.hpp"
+#include "cli/workflow_commands.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -16,6 +18,8 @@ int main(int argc, char** argv) {
   gs::cli::add_scene_command(app);
   gs::cli::add_bench_command(app);
   gs::cli::add_protocol_command(app);
+  gs::cli::add_run_command(app);
+  gs::cli::add_workflow_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,41 @@
+# The workflow engine needs the analysis layer; a build with GRAINSWEEP_WITH_ANALYSIS=OFF skips
+# it (and the CLI then builds without the workflow commands).
+if(NOT TARGET grainsweep_analysis)
+  message(STATUS "grainsweep_pipeline skipped: it needs grainsweep_analysis")
+  return()
+endif()
+
+# The default campaign, embedded so that `grainsweep run` works without a file.
+set(GS_DEMO_WORKFLOW ${PROJECT_SOURCE_DIR}/workflows/demo.json)
+file(READ ${GS_DEMO_WORKFLOW} GS_DEMO_WORKFLOW_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_DEMO_WORKFLOW})
+configure_file(embedded_demo.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pipeline/embedded_demo.hpp @ONLY)
+
+add_library(grainsweep_pipeline STATIC
+  hash/sha256.cpp
+  hash/canonical_json.cpp
+  workflow/parse_workflow.cpp
+  workflow/workflow_source.cpp
+  graph/stage_kind.cpp
+  graph/stage_params.cpp
+  graph/cost.cpp
+  graph/campaign.cpp
+  store/artifact.cpp
+  store/cache_lock.cpp
+  store/cache_store.cpp
+  stages/state_files.cpp
+  stages/sweep_records.cpp
+  stages/dem_stages.cpp
+  stages/analysis_stages.cpp
+  stages/run_stage.cpp
+  exec/executor.cpp
+  exec/console_observer.cpp
+  report/csv_table.cpp
+  report/status.cpp
+  report/export.cpp
+  report/gc.cpp
+  campaign_run.cpp
+)
+target_include_directories(grainsweep_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(grainsweep_pipeline PUBLIC
+  grainsweep_protocols grainsweep_analysis grainsweep_io TBB::tbb nlohmann_json::nlohmann_json)

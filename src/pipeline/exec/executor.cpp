@@ -1,0 +1,269 @@
+#include "pipeline/exec/executor.hpp"
+
+#include <oneapi/tbb/flow_graph.h>
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <chrono>
+#include <ctime>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "core/error.hpp"
+
+namespace gs::pipeline {
+
+namespace flow = tbb::flow;
+using Clock = std::chrono::steady_clock;
+
+const char* to_string(NodeOutcome o) {
+  switch (o) {
+    case NodeOutcome::pending:
+      return "pending";
+    case NodeOutcome::cached:
+      return "cached";
+    case NodeOutcome::ran:
+      return "ran";
+    case NodeOutcome::interrupted:
+      return "interrupted";
+    case NodeOutcome::failed:
+      return "failed";
+    case NodeOutcome::skipped:
+      return "skipped";
+  }
+  return "?";
+}
+
+int RunReport::count(NodeOutcome o) const {
+  int n = 0;
+  for (const NodeReport& r : nodes) n += r.outcome == o;
+  return n;
+}
+
+bool RunReport::complete() const {
+  return count(NodeOutcome::ran) + count(NodeOutcome::cached) == int(nodes.size());
+}
+
+int default_threads() {
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+namespace {
+
+/// What travels along an edge: which node finished, and whether its artifact exists.
+struct Msg {
+  std::size_t node = 0;
+  bool ok = true;
+};
+struct Token {};
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buffer;
+}
+
+class Run {
+ public:
+  Run(const Campaign& c, CacheStore& store, const RunOptions& opt, RunObserver& obs)
+      : c_(c),
+        store_(store),
+        opt_(opt),
+        obs_(obs),
+        reports_(c.nodes.size()),
+        arrived_(c.nodes.size(), 0),
+        input_failed_(c.nodes.size(), false) {}
+
+  RunReport go() {
+    RunReport report;
+    report.threads = opt_.threads > 0 ? opt_.threads : default_threads();
+    report.stepper_threads = std::clamp(opt_.stepper_threads, 1, report.threads);
+    report.dem_states = opt_.max_dem_states > 0
+                            ? std::min(opt_.max_dem_states, report.threads / report.stepper_threads)
+                            : report.threads / report.stepper_threads;
+    report.dem_states = std::max(1, report.dem_states);
+    stepper_threads_ = report.stepper_threads;
+    const auto t0 = Clock::now();
+    tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
+                                std::size_t(report.threads));
+    tbb::task_arena arena(report.threads);
+    arena.execute([&] { run_graph(report.dem_states); });
+    report.nodes = reports_;
+    report.peak_dem_states = peak_dem_;
+    report.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return report;
+  }
+
+ private:
+  using Gate = flow::multifunction_node<Msg, std::tuple<Msg, Msg>>;
+  using Work = flow::function_node<Msg, Msg>;
+  using DemJoin = flow::join_node<std::tuple<Msg, Token>, flow::reserving>;
+  using DemWork = flow::function_node<std::tuple<Msg, Token>, Msg>;
+
+  void run_graph(int tokens) {
+    flow::graph g;
+    const std::size_t n = c_.nodes.size();
+    const auto consumers = c_.consumers();
+    flow::buffer_node<Token> pool(g);
+    std::vector<std::unique_ptr<Gate>> gates(n);
+    std::vector<std::unique_ptr<Work>> works(n);
+    std::vector<std::unique_ptr<flow::buffer_node<Msg>>> queues(n);
+    std::vector<std::unique_ptr<DemJoin>> joins(n);
+    std::vector<std::unique_ptr<DemWork>> dem_works(n);
+
+    for (std::size_t k = 0; k < n; ++k) {
+      gates[k] = std::make_unique<Gate>(
+          g, flow::serial,
+          [this, k](const Msg& m, Gate::output_ports_type& out) { gate(k, m, out); });
+      if (c_.nodes[k].dem()) {
+        queues[k] = std::make_unique<flow::buffer_node<Msg>>(g);
+        joins[k] = std::make_unique<DemJoin>(g);
+        dem_works[k] = std::make_unique<DemWork>(
+            g, flow::serial, [this, &pool](const std::tuple<Msg, Token>& in) {
+              const Msg out = work(std::get<0>(in).node);
+              pool.try_put(Token{});  // the state is gone: let the next DEM node start
+              return out;
+            });
+        flow::make_edge(flow::output_port<0>(*gates[k]), *queues[k]);
+        flow::make_edge(*queues[k], flow::input_port<0>(*joins[k]));
+        flow::make_edge(pool, flow::input_port<1>(*joins[k]));
+        flow::make_edge(*joins[k], *dem_works[k]);
+      } else {
+        works[k] =
+            std::make_unique<Work>(g, flow::serial, [this](const Msg& m) { return work(m.node); });
+        flow::make_edge(flow::output_port<0>(*gates[k]), *works[k]);
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t consumer : consumers[k]) {
+        flow::make_edge(flow::output_port<1>(*gates[k]), *gates[consumer]);
+        if (c_.nodes[k].dem())
+          flow::make_edge(*dem_works[k], *gates[consumer]);
+        else
+          flow::make_edge(*works[k], *gates[consumer]);
+      }
+    bool fired = false;
+    flow::input_node<Msg> source(g, [&fired](tbb::flow_control& fc) -> Msg {
+      if (fired) {
+        fc.stop();
+        return {};
+      }
+      fired = true;
+      return {Campaign::npos, true};
+    });
+    for (std::size_t k = 0; k < n; ++k)
+      if (c_.nodes[k].inputs.empty()) flow::make_edge(source, *gates[k]);
+    for (int t = 0; t < tokens; ++t) pool.try_put(Token{});
+    source.activate();
+    g.wait_for_all();
+  }
+
+  /// Serial per node: counts the inputs, then decides what happens to the node.
+  void gate(std::size_t k, const Msg& m, Gate::output_ports_type& out) {
+    const NodeSpec& node = c_.nodes[k];
+    if (!m.ok) input_failed_[k] = true;
+    const std::size_t expected = node.inputs.empty() ? 1 : node.inputs.size();
+    if (++arrived_[k] < expected) return;
+    NodeReport& r = reports_[k];
+    if (input_failed_[k]) {
+      r.outcome = NodeOutcome::skipped;
+      obs_.finished(node, r);
+      std::get<1>(out).try_put({k, false});
+      return;
+    }
+    bool cached = false;
+    try {
+      cached = store_.lookup(node.key, node.label);
+    } catch (const std::exception& e) {
+      obs_.warning(msg("cannot check the cache entry of ", node.label, ": ", e.what()));
+    }
+    if (cached) {
+      r.outcome = NodeOutcome::cached;
+      obs_.finished(node, r);
+      std::get<1>(out).try_put({k, true});
+      return;
+    }
+    std::get<0>(out).try_put({k, true});
+  }
+
+  Msg work(std::size_t k) {
+    const NodeSpec& node = c_.nodes[k];
+    NodeReport& r = reports_[k];
+    if (opt_.interrupt && opt_.interrupt->load()) {
+      r.outcome = NodeOutcome::interrupted;  // never started
+      obs_.finished(node, r);
+      return {k, false};
+    }
+    const bool dem = node.dem();
+    if (dem) {
+      const int now = ++live_dem_;
+      int peak = peak_dem_.load();
+      while (now > peak && !peak_dem_.compare_exchange_weak(peak, now)) {
+      }
+    }
+    obs_.started(node, dem);
+    const auto t0 = Clock::now();
+    std::string staging;
+    try {
+      StageEnv env{store_, dem ? stepper_threads_ : 1, opt_.interrupt,
+                   [this, &node](const NodeProgress& p) { obs_.progress(node, p); },
+                   [this](const std::string& w) { obs_.warning(w); }};
+      staging = store_.stage(node.key);
+      const StageResult result = run_stage(c_, k, env, staging);
+      r.steps = result.steps;
+      r.resumed = result.resumed;
+      r.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      if (result.status == StageStatus::interrupted) {
+        store_.discard(staging);
+        r.outcome = NodeOutcome::interrupted;
+      } else {
+        std::vector<std::string> input_keys;
+        for (std::size_t in : node.inputs) input_keys.push_back(c_.nodes[in].key);
+        store_.commit(staging, node.key,
+                      {{"kind", to_string(node.kind)},
+                       {"label", node.label},
+                       {"stage_version", stage_version(node.kind)},
+                       {"key_schema", kKeySchemaVersion},
+                       {"params", node.params},
+                       {"inputs", input_keys},
+                       {"created_utc", utc_now()},
+                       {"wall_seconds", r.wall_seconds},
+                       {"dem_steps", r.steps},
+                       {"resumed", r.resumed}});
+        store_.remove_partial(node.key);
+        r.outcome = NodeOutcome::ran;
+      }
+    } catch (const std::exception& e) {
+      if (!staging.empty()) store_.discard(staging);
+      r.outcome = NodeOutcome::failed;
+      r.error = e.what();
+      r.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    if (dem) --live_dem_;
+    obs_.finished(node, r);
+    return {k, r.outcome == NodeOutcome::ran};
+  }
+
+  const Campaign& c_;
+  CacheStore& store_;
+  const RunOptions& opt_;
+  RunObserver& obs_;
+  std::vector<NodeReport> reports_;
+  std::vector<std::size_t> arrived_;  // each touched only by its node's serial gate
+  std::vector<char> input_failed_;    // char, not bool: distinct elements, no shared bits
+  int stepper_threads_ = 1;
+  std::atomic<int> live_dem_{0}, peak_dem_{0};
+};
+
+}  // namespace
+
+RunReport execute(const Campaign& campaign, CacheStore& store, const RunOptions& options,
+                  RunObserver& observer) {
+  return Run(campaign, store, options, observer).go();
+}
+
+}  // namespace gs::pipeline

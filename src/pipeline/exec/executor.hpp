@@ -1,0 +1,71 @@
+#pragma once
+// Execution of a campaign as a oneTBB flow graph that mirrors the expansion: one gate and one
+// work node per campaign node, one edge per dependency. Edges carry node indices (the key of a
+// node's artifact is its NodeSpec::key); stages read their inputs from the cache.
+//
+//   input_node (fires once) -> gate(roots)
+//   gate(k): multifunction_node, serial; collects one message per input, then either reports
+//            the cached entry to the consumers, or skips (an input failed), or sends k on
+//   DEM nodes:      gate -> buffer -> reserving join <- token pool (buffer_node of L tokens)
+//                          -> work(k), serial: runs the stage, returns its token to the pool
+//   analysis nodes: gate -> work(k), serial
+//   work(k), gate(k) -> gate(consumer) for every consumer
+// The token pool is the limiter: at most L DEM states are alive at once, each stepped by
+// `stepper_threads` threads, with L * stepper_threads <= threads. The graph runs inside a
+// task_arena of `threads` slots and is driven from the input_node inside wait_for_all, so it
+// cannot stall waiting for a worker.
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pipeline/graph/campaign.hpp"
+#include "pipeline/stages/stage.hpp"
+#include "pipeline/store/cache_store.hpp"
+
+namespace gs::pipeline {
+
+enum class NodeOutcome { pending, cached, ran, interrupted, failed, skipped };
+const char* to_string(NodeOutcome outcome);
+
+struct NodeReport {
+  NodeOutcome outcome = NodeOutcome::pending;
+  double wall_seconds = 0;
+  std::int64_t steps = 0;
+  bool resumed = false;
+  std::string error;
+};
+
+/// Observer of a run (the CLI prints; tests record). Calls may come from several threads.
+struct RunObserver {
+  virtual ~RunObserver() = default;
+  virtual void started(const NodeSpec&, bool /*dem*/) {}
+  virtual void progress(const NodeSpec&, const NodeProgress&) {}
+  virtual void finished(const NodeSpec&, const NodeReport&) {}
+  virtual void warning(const std::string&) {}
+};
+
+struct RunOptions {
+  int threads = 0;          ///< total; 0: all cores
+  int stepper_threads = 1;  ///< threads per DEM stepper
+  int max_dem_states = 0;   ///< 0: threads / stepper_threads
+  const std::atomic<bool>* interrupt = nullptr;
+};
+
+struct RunReport {
+  std::vector<NodeReport> nodes;  ///< indexed like Campaign::nodes
+  int threads = 0, stepper_threads = 0, dem_states = 0;
+  int peak_dem_states = 0;  ///< measured: the most DEM stages that were running at once
+  double wall_seconds = 0;
+  int count(NodeOutcome outcome) const;
+  bool complete() const;  ///< every node ran or was cached
+};
+
+RunReport execute(const Campaign& campaign, CacheStore& store, const RunOptions& options,
+                  RunObserver& observer);
+
+/// The worker count `threads = 0` stands for.
+int default_threads();
+
+}  // namespace gs::pipeline

@@ -1,0 +1,55 @@
+#include "pipeline/graph/stage_kind.hpp"
+
+#include "core/error.hpp"
+
+namespace gs::pipeline {
+
+namespace {
+
+struct KindInfo {
+  StageKind kind;
+  const char* name;
+  int version;
+  bool dem;
+};
+
+constexpr KindInfo kKinds[] = {
+    {StageKind::packing, "packing", 1, true},
+    {StageKind::preparation, "preparation", 1, true},
+    {StageKind::compression, "compression", 1, true},
+    {StageKind::shear, "shear", 1, true},
+    {StageKind::moduli, "moduli", 1, false},
+    {StageKind::moduli_vs_stress, "moduli_vs_stress", 1, false},
+    {StageKind::sweep, "sweep", 1, true},
+    {StageKind::spectrum, "spectrum", 1, false},
+    {StageKind::peaks, "peaks", 1, false},
+    {StageKind::mode_tracking, "mode_tracking", 1, false},
+    {StageKind::hertz_collapse, "hertz_collapse", 1, false},
+    {StageKind::layer_stats, "layer_stats", 1, false},
+};
+
+const KindInfo& info(StageKind kind) {
+  for (const KindInfo& k : kKinds)
+    if (k.kind == kind) return k;
+  GS_ASSERT(false, "unknown stage kind");
+}
+
+}  // namespace
+
+int stage_version(StageKind kind) {
+  return info(kind).version;
+}
+const char* to_string(StageKind kind) {
+  return info(kind).name;
+}
+bool is_dem_stage(StageKind kind) {
+  return info(kind).dem;
+}
+
+StageKind stage_kind_from_string(const std::string& name) {
+  for (const KindInfo& k : kKinds)
+    if (name == k.name) return k.kind;
+  throw InputError(msg("unknown stage kind \"", name, "\""));
+}
+
+}  // namespace gs::pipeline

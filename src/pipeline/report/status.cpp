@@ -1,0 +1,101 @@
+#include "pipeline/report/status.hpp"
+
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "pipeline/exec/console_observer.hpp"
+#include "pipeline/graph/cost.hpp"
+#include "pipeline/graph/stage_params.hpp"
+#include "pipeline/stages/state_files.hpp"
+
+namespace gs::pipeline {
+
+const char* to_string(NodeState s) {
+  switch (s) {
+    case NodeState::cached:
+      return "cached";
+    case NodeState::corrupt:
+      return "corrupt";
+    case NodeState::partial:
+      return "partial";
+    case NodeState::pending:
+      return "pending";
+  }
+  return "?";
+}
+
+int CampaignStatus::count(NodeState s) const {
+  int n = 0;
+  for (const NodeStatus& x : nodes) n += x.state == s;
+  return n;
+}
+
+namespace {
+
+std::string describe_progress(const nlohmann::json& p) {
+  if (!p.is_object()) return "checkpoint present";
+  const std::string stage = p.value("stage", "");
+  if (stage == "sweep")
+    return msg("checkpoint after ", p.value("steps_done", 0), "/", p.value("steps_total", 0),
+               " frequencies, t = ", p.value("simulated_time", 0.0), " s");
+  return msg("checkpoint in ", stage, ", t = ", p.value("simulated_time", 0.0), " s, step ",
+             p.value("step", 0));
+}
+
+}  // namespace
+
+CampaignStatus campaign_status(const Campaign& c, const CacheStore& store) {
+  CampaignStatus s;
+  for (const NodeSpec& node : c.nodes) {
+    NodeStatus st;
+    const CacheStore::Check check = store.exists() ? store.check(node.key) : CacheStore::Check{};
+    if (check.state == CacheStore::State::valid) {
+      st.state = NodeState::cached;
+    } else if (check.state == CacheStore::State::corrupt) {
+      st.state = NodeState::corrupt;
+      st.detail = check.problem + " (it will be recomputed)";
+    } else if (std::filesystem::exists(store.partial_dir(node.key) + "/" + kCheckpointFile)) {
+      st.state = NodeState::partial;
+      st.detail = describe_progress(read_progress(store, node.key));
+    }
+    s.total_steps += node.estimated_steps;
+    s.total_bead_steps += node.estimated_steps * node.beads;
+    if (st.state != NodeState::cached) {
+      s.remaining_steps += node.estimated_steps;
+      s.remaining_bead_steps += node.estimated_steps * node.beads;
+    }
+    if (node.kind == StageKind::sweep)
+      s.stored_values += sweep_stored_values(params::sweep_from_json(node.params));
+    s.nodes.push_back(st);
+  }
+  return s;
+}
+
+void print_status(std::FILE* out, const Campaign& c, const CampaignStatus& s, double rate,
+                  int threads) {
+  std::fprintf(out, "campaign %s: %zu nodes\n", c.name.c_str(), c.nodes.size());
+  std::fprintf(out, "%-8s %-12s %18s  %s\n", "state", "key", "est. DEM steps", "node");
+  for (std::size_t k = 0; k < c.nodes.size(); ++k) {
+    const NodeSpec& n = c.nodes[k];
+    const NodeStatus& st = s.nodes[k];
+    std::fprintf(out, "%-8s %-12s %18s  %s%s%s\n", to_string(st.state), n.key.substr(0, 12).c_str(),
+                 n.dem() ? format_count(n.estimated_steps).c_str() : "-", n.label.c_str(),
+                 st.detail.empty() ? "" : "  -- ", st.detail.c_str());
+  }
+  const double core_seconds = double(s.total_bead_steps) / rate;
+  const double remaining = double(s.remaining_bead_steps) / rate;
+  std::fprintf(out,
+               "nodes: %zu (cached %d, partial %d, pending %d, corrupt %d)\n"
+               "sweep series kept in the cache: %s values (%.3g GB)\n",
+               c.nodes.size(), s.count(NodeState::cached), s.count(NodeState::partial),
+               s.count(NodeState::pending), s.count(NodeState::corrupt),
+               format_count(s.stored_values).c_str(), double(s.stored_values) * 8 / 1e9);
+  std::fprintf(out,
+               "total: %s DEM steps, %s bead-steps, about %.3g core-hours (%s on %d threads) at "
+               "%.3g bead-steps/s per core; still to run: %s DEM steps, about %.3g core-hours\n",
+               format_count(s.total_steps).c_str(), format_count(s.total_bead_steps).c_str(),
+               core_seconds / 3600, format_duration(core_seconds / threads).c_str(), threads, rate,
+               format_count(s.remaining_steps).c_str(), remaining / 3600);
+}
+
+}  // namespace gs::pipeline

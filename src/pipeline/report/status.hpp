@@ -1,0 +1,37 @@
+#pragma once
+// What a campaign costs and how far it is: every node with its state in the cache, its key
+// prefix and its estimated DEM steps, and the totals.
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "pipeline/graph/campaign.hpp"
+#include "pipeline/store/cache_store.hpp"
+
+namespace gs::pipeline {
+
+enum class NodeState { cached, corrupt, partial, pending };
+const char* to_string(NodeState state);
+
+struct NodeStatus {
+  NodeState state = NodeState::pending;
+  std::string detail;  ///< for partial nodes: the checkpoint's position; for corrupt: why
+};
+
+struct CampaignStatus {
+  std::vector<NodeStatus> nodes;
+  std::int64_t total_steps = 0, total_bead_steps = 0;
+  std::int64_t remaining_steps = 0, remaining_bead_steps = 0;
+  std::int64_t stored_values = 0;  ///< doubles the sweeps will keep in the cache
+  int count(NodeState s) const;
+};
+
+/// Reads the cache without changing it (a corrupt entry is reported, not removed).
+CampaignStatus campaign_status(const Campaign& c, const CacheStore& store);
+
+/// `rate`: bead-steps per second per core used for the time estimate.
+void print_status(std::FILE* out, const Campaign& c, const CampaignStatus& s, double rate,
+                  int threads);
+
+}  // namespace gs::pipeline

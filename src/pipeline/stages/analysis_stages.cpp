@@ -1,0 +1,428 @@
+#include "pipeline/stages/analysis_stages.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "analysis/columns.hpp"
+#include "analysis/hertz_scaling.hpp"
+#include "analysis/json.hpp"
+#include "analysis/local_strain.hpp"
+#include "analysis/mode_tracking.hpp"
+#include "analysis/moduli.hpp"
+#include "analysis/peaks.hpp"
+#include "analysis/power_law.hpp"
+#include "analysis/softening.hpp"
+#include "analysis/spectrum.hpp"
+#include "core/error.hpp"
+#include "pipeline/graph/stage_params.hpp"
+#include "pipeline/stages/state_files.hpp"
+#include "pipeline/stages/sweep_records.hpp"
+
+namespace gs::pipeline {
+
+using Json = nlohmann::json;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+io::ColumnTable to_columns(const analysis::Table& t) {
+  io::ColumnTable out;
+  out.names = t.names();
+  for (std::size_t c = 0; c < t.cols(); ++c) out.columns.push_back(t.column(c));
+  out.units.assign(out.names.size(), "");
+  return out;
+}
+
+std::vector<Artifact> inputs_of(const Campaign& c, const NodeSpec& node, const StageEnv& env) {
+  std::vector<Artifact> out;
+  for (std::size_t in : node.inputs) out.push_back(load_entry_artifact(env.store, c.nodes[in].key));
+  return out;
+}
+
+double mean_of_last(const std::vector<Real>& v, std::size_t count) {
+  const std::size_t first = v.size() - std::min(count, v.size());
+  double sum = 0;
+  for (std::size_t k = first; k < v.size(); ++k) sum += v[k];
+  return v.size() > first ? sum / double(v.size() - first) : kNaN;
+}
+
+Artifact unavailable(Json meta, const std::string& reason) {
+  Artifact a;
+  a.summary = std::move(meta);
+  a.summary["available"] = false;
+  a.summary["reason"] = reason;
+  return a;
+}
+
+// --- moduli ---------------------------------------------------------------------------------
+
+Artifact moduli(const NodeSpec& node, const std::vector<Artifact>& in) {
+  const auto relation = node.params.at("relation") == "paper_as_written"
+                            ? analysis::CompressionRelation::PaperAsWritten
+                            : analysis::CompressionRelation::UniaxialStrain;
+  const io::ColumnTable& comp = in.at(0).table("cycle");
+  const io::ColumnTable& shear = in.at(1).table("cycle");
+  // The compression cycle records eps_yy < 0 under a compressive (positive) sigma_yy; the fit
+  // needs one sign convention, so the strain is taken positive in compression.
+  std::vector<double> comp_strain = column(comp, "strain");
+  for (double& e : comp_strain) e = -e;
+  const Json meta = {{"stress", in.at(0).summary.at("stress")}};
+  try {
+    const analysis::ElasticModuli m =
+        analysis::elastic_moduli({comp_strain, column(comp, "stress")},
+                                 {column(shear, "strain"), column(shear, "stress")}, relation);
+    Artifact a;
+    a.summary = meta;
+    a.summary["available"] = true;
+    a.summary["moduli"] = m;
+    a.add_table("moduli", to_columns(analysis::to_table(m)));
+    return a;
+  } catch (const InputError& e) {
+    return unavailable(meta, e.what());
+  }
+}
+
+Artifact moduli_vs_stress(const NodeSpec& node, const std::vector<Artifact>& in) {
+  std::vector<double> stress, bulk, shear, young, poisson;
+  Json notes = Json::array();
+  for (const Artifact& m : in) {
+    if (!m.summary.value("available", false)) {
+      notes.push_back(msg("sigma = ", m.summary.at("stress").get<double>(),
+                          " Pa: ", m.summary.value("reason", "")));
+      continue;
+    }
+    const io::ColumnTable& t = m.table("moduli");
+    stress.push_back(m.summary.at("stress"));
+    bulk.push_back(column(t, "bulk").at(0));
+    shear.push_back(column(t, "shear_modulus").at(0));
+    young.push_back(column(t, "young").at(0));
+    poisson.push_back(column(t, "poisson").at(0));
+  }
+  Artifact a;
+  a.add_table("moduli", {{"stress", "bulk", "shear_modulus", "young", "poisson"},
+                         {"Pa", "Pa", "Pa", "Pa", ""},
+                         {stress, bulk, shear, young, poisson}});
+  const double confidence = node.params.at("confidence");
+  for (const auto& [name, values] :
+       {std::pair{"bulk", &bulk}, std::pair{"shear_modulus", &shear}}) {
+    try {
+      const analysis::PowerLawFit f = analysis::fit_power_law(stress, *values, confidence);
+      a.summary["power_law"][name] = f;
+      a.add_table(std::string("power_law_") + name, to_columns(analysis::to_table(f)));
+    } catch (const InputError& e) {
+      a.summary["power_law"][name] = {{"available", false}, {"reason", e.what()}};
+    }
+  }
+  a.summary["notes"] = notes;
+  return a;
+}
+
+// --- sweep analysis -------------------------------------------------------------------------
+
+Artifact spectrum(const NodeSpec& node, const std::vector<Artifact>& in) {
+  const Artifact& sweep = in.at(0);
+  analysis::OscillationOptions opt;
+  opt.harmonics = node.params.at("harmonics");
+  opt.edge = node.params.at("edge") == "trim" ? analysis::EdgeMode::Trim
+                                              : analysis::EdgeMode::LinearExtrapolate;
+  std::vector<analysis::SweepPoint> points;
+  Json fits = Json::array();
+  double layer_mass = 0, strain_sum = 0;
+  const std::size_t steps = sweep_step_count(sweep);
+  for (std::size_t k = 0; k < steps; ++k) {
+    const protocols::AcStepRecord r = sweep_step(sweep, k);
+    opt.samples_per_period = std::size_t(r.samples_per_period);
+    opt.periods_averaged = std::size_t(r.averaging_periods);
+    opt.t0 = r.time.empty() ? 0.0 : r.time.front() - r.start_time;
+    const analysis::OscillationFit fit = analysis::local_strain(r.layer_height, r.omega, opt);
+    const std::size_t window = opt.periods_averaged * opt.samples_per_period;
+    analysis::SweepPoint p;
+    p.omega = r.omega;
+    p.local_strain = fit.amplitude;
+    p.phase = fit.phase;
+    p.drive_strain = r.drive_strain;
+    p.coordination = mean_of_last(r.coordination, window);
+    p.slipping_ratio = mean_of_last(r.slipping_ratio, window);
+    p.kinetic_energy = mean_of_last(r.layer_kinetic, window);
+    points.push_back(p);
+    fits.push_back({{"omega", r.omega},
+                    {"mean_layer_height", fit.mean},
+                    {"variance_explained", fit.fit.variance_explained},
+                    {"amplitude_stderr", fit.fit.amplitude_stderr}});
+    layer_mass = r.layer_mass;
+    strain_sum += r.drive_strain;
+  }
+  const analysis::Spectrum s = analysis::build_spectrum(points);
+  Artifact a;
+  a.summary = {{"stress", sweep.summary.at("stress")},
+               {"amplitude", sweep.summary.at("amplitude")},
+               {"friction", sweep.summary.at("friction")},
+               {"layer_mass", layer_mass},
+               {"drive_strain", steps ? strain_sum / double(steps) : kNaN},
+               {"fits", fits}};
+  a.add_table("spectrum", to_columns(analysis::to_table(s)));
+  return a;
+}
+
+analysis::Spectrum spectrum_from(const Artifact& a) {
+  const io::ColumnTable& t = a.table("spectrum");
+  analysis::Spectrum s;
+  s.omega = column(t, "omega");
+  s.local_strain = column(t, "local_strain");
+  s.phase = column(t, "phase");
+  s.drive_strain = column(t, "drive_strain");
+  s.transfer = column(t, "transfer");
+  s.coordination = column(t, "coordination");
+  s.slipping_ratio = column(t, "slipping_ratio");
+  s.kinetic_energy = column(t, "kinetic_energy");
+  return s;
+}
+
+Json carry(const Artifact& from) {
+  Json out;
+  for (const char* k : {"stress", "amplitude", "friction", "drive_strain", "layer_mass"})
+    if (from.summary.contains(k)) out[k] = from.summary.at(k);
+  return out;
+}
+
+Artifact peaks(const NodeSpec& node, const std::vector<Artifact>& in) {
+  const analysis::PeakOptions opt = params::peaks_from_json(node.params);
+  Artifact a;
+  a.summary = carry(in.at(0));
+  try {
+    const analysis::PeakSearch search = analysis::find_peaks(spectrum_from(in.at(0)), opt);
+    a.summary["available"] = true;
+    a.summary["no_peak_reason"] = search.no_peak_reason;
+    a.add_table("peaks", to_columns(analysis::to_table(search)));
+  } catch (const InputError& e) {
+    a.summary["available"] = false;
+    a.summary["reason"] = e.what();
+  }
+  return a;
+}
+
+std::vector<analysis::Peak> peaks_from(const Artifact& a) {
+  std::vector<analysis::Peak> out;
+  if (!a.has_table("peaks")) return out;
+  const io::ColumnTable& t = a.table("peaks");
+  const auto& omega = column(t, "omega");
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    analysis::Peak p;
+    p.omega = omega[k];
+    p.height = column(t, "height")[k];
+    p.omega_uncertainty = column(t, "omega_uncertainty")[k];
+    p.prominence = column(t, "prominence")[k];
+    p.grid_index = std::size_t(column(t, "grid_index")[k]);
+    p.grid_omega = column(t, "grid_omega")[k];
+    p.grid_height = column(t, "grid_height")[k];
+    p.refined = column(t, "refined")[k] != 0;
+    out.push_back(p);
+  }
+  return out;
+}
+
+Artifact mode_tracking(const NodeSpec& node, const std::vector<Artifact>& in) {
+  std::vector<analysis::AmplitudeStep> steps;
+  std::vector<double> amplitudes;
+  for (const Artifact& p : in) {
+    steps.push_back({p.summary.at("drive_strain").get<double>(), peaks_from(p)});
+    amplitudes.push_back(p.summary.at("amplitude"));
+  }
+  Json meta = {{"stress", in.at(0).summary.at("stress")},
+               {"friction", in.at(0).summary.at("friction")},
+               {"amplitudes", amplitudes}};
+  analysis::TrackingOptions opt;
+  opt.max_relative_shift = node.params.at("max_relative_shift");
+  analysis::ModeTracking tracking;
+  try {
+    tracking = analysis::track_modes(steps, opt);
+  } catch (const InputError& e) {
+    return unavailable(meta, e.what());
+  }
+  Artifact a;
+  a.summary = meta;
+  a.summary["available"] = true;
+  a.summary["modes"] = tracking;
+  a.add_table("modes", to_columns(analysis::to_table(tracking)));
+  // Softening onset of each mode.
+  const analysis::SofteningOptions soft = params::softening_from_json(node.params.at("softening"));
+  const auto axis = node.params.at("softening_axis") == "local_strain"
+                        ? analysis::StrainAxis::LocalStrain
+                        : analysis::StrainAxis::DriveStrain;
+  std::vector<double> id, onset, plateau, threshold;
+  Json notes = Json::object();
+  for (const analysis::TrackedMode& m : tracking.modes) {
+    id.push_back(m.id);
+    try {
+      const analysis::SofteningOnset s = analysis::softening_onset(m, axis, soft);
+      onset.push_back(s.onset ? *s.onset : kNaN);
+      plateau.push_back(s.plateau_omega);
+      threshold.push_back(s.threshold_omega);
+      if (!s.note.empty()) notes[std::to_string(m.id)] = s.note;
+    } catch (const InputError& e) {
+      onset.push_back(kNaN);
+      plateau.push_back(kNaN);
+      threshold.push_back(kNaN);
+      notes[std::to_string(m.id)] = e.what();
+    }
+  }
+  a.summary["softening_notes"] = notes;
+  a.add_table("softening", {{"mode_id", "onset", "plateau_omega", "threshold_omega"},
+                            {"", "", "rad s-1", "rad s-1"},
+                            {id, onset, plateau, threshold}});
+  return a;
+}
+
+/// The tracked mode `id` of a mode-tracking artifact, or nullptr.
+const analysis::TrackedMode* find_mode(const std::vector<analysis::TrackedMode>& modes, int id) {
+  for (const auto& m : modes)
+    if (m.id == id) return &m;
+  return nullptr;
+}
+
+std::vector<analysis::TrackedMode> modes_from(const Artifact& a) {
+  std::vector<analysis::TrackedMode> out;
+  if (!a.has_table("modes")) return out;
+  const io::ColumnTable& t = a.table("modes");
+  const auto& ids = column(t, "mode_id");
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    const int id = int(ids[r]);
+    if (out.empty() || out.back().id != id) {
+      out.emplace_back();
+      out.back().id = id;
+    }
+    analysis::TrackedMode& m = out.back();
+    m.steps.push_back(std::size_t(column(t, "step")[r]));
+    m.drive_strain.push_back(column(t, "drive_strain")[r]);
+    m.omega.push_back(column(t, "omega")[r]);
+    m.peak_height.push_back(column(t, "peak_height")[r]);
+  }
+  return out;
+}
+
+Artifact hertz_collapse(const NodeSpec& node, const std::vector<Artifact>& in) {
+  const analysis::HertzScalingOptions opt = params::hertz_from_json(node.params.at("scaling"));
+  const int mode = node.params.at("mode");
+  const bool local = node.params.at("axis") == "local_strain";
+  std::vector<analysis::ResonanceCurve> curves;
+  Json skipped = Json::array();
+  for (const Artifact& t : in) {
+    const double sigma = t.summary.at("stress");
+    const auto modes = modes_from(t);
+    const analysis::TrackedMode* m = find_mode(modes, mode);
+    if (!m || m->omega.size() < 2) {
+      skipped.push_back(msg("sigma = ", sigma, " Pa: mode ", mode,
+                            " was seen at fewer than 2 "
+                            "amplitudes"));
+      continue;
+    }
+    curves.push_back({sigma, local ? m->peak_height : m->drive_strain, m->omega});
+  }
+  Json meta = {{"friction", in.at(0).summary.at("friction")},
+               {"mode", mode},
+               {"axis", local ? "local_strain" : "drive_strain"},
+               {"skipped", skipped}};
+  try {
+    const analysis::HertzCollapse h = analysis::collapse_hertz(curves, opt);
+    Artifact a;
+    a.summary = meta;
+    a.summary["available"] = true;
+    a.summary["collapse"] = h;
+    a.add_table("master", to_columns(analysis::to_table(h)));
+    a.add_table("collapse", to_columns(analysis::collapse_summary_table(h)));
+    std::vector<double> stress, strain, omega;
+    for (const auto& c : h.scaled)
+      for (std::size_t k = 0; k < c.strain.size(); ++k) {
+        stress.push_back(c.stress);
+        strain.push_back(c.strain[k]);
+        omega.push_back(c.omega[k]);
+      }
+    a.add_table("scaled", {{"stress", "scaled_strain", "scaled_omega"},
+                           {"Pa", "", "rad s-1"},
+                           {stress, strain, omega}});
+    return a;
+  } catch (const InputError& e) {
+    return unavailable(meta, e.what());
+  }
+}
+
+Artifact layer_stats(const NodeSpec& node, const std::vector<Artifact>& in) {
+  const int mode = node.params.at("mode");
+  const Artifact& tracking = in.at(0);
+  Json meta = {{"stress", tracking.summary.at("stress")},
+               {"friction", tracking.summary.at("friction")},
+               {"mode", mode}};
+  const auto modes = modes_from(tracking);
+  const analysis::TrackedMode* m = find_mode(modes, mode);
+  if (!m) return unavailable(meta, msg("mode ", mode, " was not found in any sweep"));
+  std::vector<double> amplitude, drive, omega, local, z, scr, v_local, v_drive, ratio;
+  for (std::size_t j = 0; j < m->steps.size(); ++j) {
+    const Artifact& spec = in.at(1 + m->steps[j]);
+    const analysis::Spectrum s = spectrum_from(spec);
+    // The grid frequency nearest the refined resonance: the statistics are measured there.
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < s.size(); ++k)
+      if (std::abs(s.omega[k] - m->omega[j]) < std::abs(s.omega[best] - m->omega[j])) best = k;
+    const double a_drive = spec.summary.at("amplitude");
+    const double mass = spec.summary.at("layer_mass");
+    // Paper: E_kin = 1/2 M v_local^2 (here the probing layer's kinetic energy and mass).
+    const double v = mass > 0 ? std::sqrt(2 * s.kinetic_energy[best] / mass) : kNaN;
+    amplitude.push_back(a_drive);
+    drive.push_back(s.drive_strain[best]);
+    omega.push_back(m->omega[j]);
+    local.push_back(s.local_strain[best]);
+    z.push_back(s.coordination[best]);
+    scr.push_back(s.slipping_ratio[best]);
+    v_local.push_back(v);
+    v_drive.push_back(m->omega[j] * a_drive);  // paper: v_drive = omega A
+    ratio.push_back(v / (m->omega[j] * a_drive));
+  }
+  Artifact a;
+  a.summary = meta;
+  a.summary["available"] = true;
+  a.add_table("layer", {{"amplitude", "drive_strain", "omega", "local_strain", "coordination",
+                         "slipping_ratio", "v_local", "v_drive", "velocity_ratio"},
+                        {"m", "", "rad s-1", "", "", "", "m s-1", "m s-1", ""},
+                        {amplitude, drive, omega, local, z, scr, v_local, v_drive, ratio}});
+  return a;
+}
+
+}  // namespace
+
+StageResult run_analysis_stage(const Campaign& c, const NodeSpec& node, StageEnv& env,
+                               const std::string& staging) {
+  const std::vector<Artifact> in = inputs_of(c, node, env);
+  Artifact out;
+  switch (node.kind) {
+    case StageKind::moduli:
+      out = moduli(node, in);
+      break;
+    case StageKind::moduli_vs_stress:
+      out = moduli_vs_stress(node, in);
+      break;
+    case StageKind::spectrum:
+      out = spectrum(node, in);
+      break;
+    case StageKind::peaks:
+      out = peaks(node, in);
+      break;
+    case StageKind::mode_tracking:
+      out = mode_tracking(node, in);
+      break;
+    case StageKind::hertz_collapse:
+      out = hertz_collapse(node, in);
+      break;
+    case StageKind::layer_stats:
+      out = layer_stats(node, in);
+      break;
+    default:
+      GS_ASSERT(false, "not an analysis stage: ", to_string(node.kind));
+  }
+  write_artifact_file(staging + "/" + kDataFile, out);
+  if (env.progress) env.progress({1.0, 0, 0, "done"});
+  return {};
+}
+
+}  // namespace gs::pipeline

@@ -1,0 +1,306 @@
+#include "pipeline/stages/dem_stages.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "io/hdf5/checkpoint.hpp"
+#include "io/hdf5/snapshot.hpp"
+#include "pipeline/graph/stage_params.hpp"
+#include "pipeline/hash/sha256.hpp"
+#include "pipeline/stages/state_files.hpp"
+#include "pipeline/stages/sweep_records.hpp"
+#include "protocols/ac_drive.hpp"
+#include "protocols/packing.hpp"
+#include "protocols/preparation.hpp"
+#include "protocols/quasistatic.hpp"
+
+namespace gs::pipeline {
+
+using Json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// A stage context whose stop flag is raised only from the progress callback, i.e. at the end
+/// of a whole chunk or drive period: a stop then always falls on a boundary that an
+/// uninterrupted run also passes, so the checkpoint written there resumes bitwise identically.
+struct ContextBridge {
+  std::atomic<bool> stop{false};
+  protocols::StageContext context;
+  ContextBridge(StageEnv& env, std::function<void(const protocols::StageProgress&)> on_progress) {
+    context.threads = env.threads;
+    context.stop = &stop;
+    context.progress = [this, &env, on_progress](const protocols::StageProgress& p) {
+      if (env.interrupted()) stop.store(true);
+      if (on_progress) on_progress(p);
+    };
+  }
+};
+
+void write_final_state(const std::string& staging, const dem::DemState& state) {
+  io::write_checkpoint(staging + "/" + kStateFile, state);
+}
+
+}  // namespace
+
+StageResult run_packing_stage(const NodeSpec& node, StageEnv& env, const std::string& staging) {
+  (void)env;
+  const protocols::PackingParams p = params::packing_from_json(node.params);
+  protocols::PackingResult r = protocols::generate_packing(p);
+  Artifact a;
+  a.summary = {{"beads", r.state.particles.size()},
+               {"small_beads", r.report.small},
+               {"large_beads", r.report.large},
+               {"packing_fraction", r.report.packing_fraction}};
+  write_artifact_file(staging + "/" + kDataFile, a);
+  write_final_state(staging, r.state);
+  return {};
+}
+
+StageResult run_preparation_stage(const Campaign& c, const NodeSpec& node, StageEnv& env,
+                                  const std::string& staging) {
+  const params::Preparation p = params::preparation_from_json(node.params);
+  const Real sim_interval = node.runtime.value("checkpoint_simulated_time", 0.01);
+  const Real wall_interval = node.runtime.value("checkpoint_wall_time", 300.0);
+  const Real dt_planned[3] = {p.compaction.duration, p.perturbation.duration,
+                              p.relaxation.duration};
+  const Real total_planned = dt_planned[0] + dt_planned[1] + dt_planned[2];
+
+  StageResult result;
+  dem::DemState state;
+  int first_stage = 0;
+  std::optional<protocols::StageCursor> cursor;
+  Json reports = Json::array();
+  if (auto cp = load_checkpoint(env.store, node.key, env.warn)) {
+    state = std::move(cp->state);
+    first_stage = cp->extra.at("stage").get<int>();
+    if (!cp->extra.at("cursor").is_null())
+      cursor = protocols::StageCursor::from_json(cp->extra.at("cursor"));
+    reports = cp->extra.at("reports");
+    result.resumed = true;
+  } else {
+    state = load_entry_state(env.store, c.nodes[node.inputs.at(0)].key);
+  }
+
+  static const char* kNames[3] = {"compaction", "perturbation", "relaxation"};
+  for (int stage = first_stage; stage < 3; ++stage) {
+    Real last_sim = state.time;
+    auto last_wall = Clock::now();
+    const Real done_before = [&] {
+      Real t = 0;
+      for (int k = 0; k < stage; ++k) t += dt_planned[k];
+      return t;
+    }();
+    std::int64_t steps_before = state.step;
+    ContextBridge bridge(env, [&](const protocols::StageProgress& pr) {
+      if (env.progress)
+        env.progress({total_planned > 0
+                          ? (done_before + pr.fraction * dt_planned[stage]) / total_planned
+                          : 1.0,
+                      pr.simulated_time + done_before, pr.steps_per_second, kNames[stage]});
+    });
+    auto& ctx = bridge.context;
+    ctx.checkpoint_every = ctx.chunk_steps;
+    ctx.checkpoint = [&](const std::string& cursor_json) {
+      const bool stopping = ctx.stop_requested();
+      if (!stopping && state.time - last_sim < sim_interval &&
+          seconds_since(last_wall) < wall_interval)
+        return;
+      const Json extra = {
+          {"stage", stage}, {"cursor", Json::parse(cursor_json)}, {"reports", reports}};
+      save_checkpoint(
+          env.store, node.key, state, extra,
+          {{"stage", kNames[stage]}, {"simulated_time", state.time}, {"step", state.step}});
+      last_sim = state.time;
+      last_wall = Clock::now();
+    };
+    protocols::StageReport report;
+    if (stage == 0)
+      report = protocols::run_compaction(state, p.compaction, ctx, cursor);
+    else if (stage == 1)
+      report = protocols::run_perturbation(state, p.perturbation, ctx, cursor);
+    else
+      report = protocols::run_relaxation(state, p.relaxation, ctx, cursor);
+    result.steps += state.step - steps_before;
+    if (report.end == protocols::StageEnd::stopped) {
+      result.status = StageStatus::interrupted;
+      return result;
+    }
+    cursor.reset();
+    reports.push_back(report.to_json());
+    // Stage boundary: the next stage starts from here after a restart.
+    save_checkpoint(env.store, node.key, state,
+                    {{"stage", stage + 1}, {"cursor", nullptr}, {"reports", reports}},
+                    {{"stage", stage + 1 < 3 ? kNames[stage + 1] : "done"},
+                     {"simulated_time", state.time},
+                     {"step", state.step}});
+    if (env.interrupted()) {
+      result.status = StageStatus::interrupted;
+      return result;
+    }
+  }
+  const protocols::SampleRecord record = protocols::record_sample(state);
+  Artifact a;
+  a.summary = {{"stress", p.compaction.stress}, {"sample", record.to_json()}, {"stages", reports}};
+  write_artifact_file(staging + "/" + kDataFile, a);
+  write_final_state(staging, state);
+  io::write_snapshot(staging + "/" + kSnapshotFile, state);
+  return result;
+}
+
+StageResult run_cycle_stage(const Campaign& c, const NodeSpec& node, StageEnv& env,
+                            const std::string& staging) {
+  const protocols::CycleParams p = params::cycle_from_json(node.params.at("cycle"));
+  dem::DemState state = load_entry_state(env.store, c.nodes[node.inputs.at(0)].key);
+  const std::int64_t start = state.step;
+  const bool compression = node.kind == StageKind::compression;
+  ContextBridge bridge(env, [&](const protocols::StageProgress& pr) {
+    if (env.progress)
+      env.progress({pr.fraction, pr.simulated_time, pr.steps_per_second, to_string(node.kind)});
+  });
+  const protocols::CycleSeries series =
+      compression ? protocols::run_compression_cycle(state, p, bridge.context)
+                  : protocols::run_shear_cycle(state, p, bridge.context);
+  StageResult result;
+  result.steps = state.step - start;
+  if (series.report.end == protocols::StageEnd::stopped || bridge.stop.load()) {
+    result.status = StageStatus::interrupted;  // cycles are short: they rerun from the start
+    return result;
+  }
+  Artifact a;
+  Json meta = series.to_json();
+  for (const char* big : {"time", "strain", "stress"}) meta.erase(big);
+  a.summary = {{"stress", node.at.stress}, {"cycle", meta}};
+  a.add_table(
+      "cycle",
+      {{"time", "strain", "stress"}, {"s", "", "Pa"}, {series.time, series.strain, series.stress}});
+  write_artifact_file(staging + "/" + kDataFile, a);
+  return result;
+}
+
+StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& env,
+                            const std::string& staging) {
+  const params::Sweep sw = params::sweep_from_json(node.params);
+  const int every = std::max(1, node.runtime.value("checkpoint_every", 1));
+  const std::string partial = env.store.partial_dir(node.key);
+  const std::size_t n = sw.omegas.size();
+  // Planned steps per frequency, for the progress fraction.
+  std::vector<double> weight(n);
+  double total_weight = 0;
+  for (std::size_t k = 0; k < n; ++k) total_weight += weight[k] = sw.step.periods / sw.omegas[k];
+
+  StageResult result;
+  dem::DemState state;
+  std::vector<protocols::AcStepRecord> records;
+  std::vector<std::string> record_sums;
+  std::size_t next = 0;
+  if (auto cp = load_checkpoint(env.store, node.key, env.warn)) {
+    const std::size_t done = cp->extra.at("next_step").get<std::size_t>();
+    const auto sums = cp->extra.at("record_sha256").get<std::vector<std::string>>();
+    bool ok = sums.size() == done;
+    for (std::size_t k = 0; ok && k < done; ++k) {
+      const std::string file = partial + "/" + msg("step_", k, ".h5");
+      try {
+        ok = sha256_file_hex(file) == sums[k];
+        if (ok) records.push_back(step_from_artifact(read_artifact_file(file)));
+      } catch (const InputError&) {
+        ok = false;
+      }
+    }
+    if (ok) {
+      state = std::move(cp->state);
+      record_sums = sums;
+      next = done;
+      result.resumed = true;
+    } else {
+      if (env.warn)
+        env.warn(msg("the step records of ", node.label,
+                     " do not match its checkpoint; the sweep restarts"));
+      env.store.remove_partial(node.key);
+      records.clear();
+    }
+  }
+  if (!result.resumed) {
+    state = load_entry_state(env.store, c.nodes[node.inputs.at(0)].key);
+    protocols::override_friction(state, sw.friction);
+  }
+  std::filesystem::create_directories(partial);
+
+  double done_weight = 0;
+  for (std::size_t k = 0; k < next; ++k) done_weight += weight[k];
+  std::size_t last_checkpoint = next;
+  std::optional<dem::DemState> boundary;  // state after the last finished step, if not on disk
+  auto checkpoint = [&](const dem::DemState& s, std::size_t steps_done) {
+    save_checkpoint(env.store, node.key, s,
+                    {{"next_step", steps_done},
+                     {"record_sha256",
+                      std::vector<std::string>(record_sums.begin(),
+                                               record_sums.begin() + std::ptrdiff_t(steps_done))}},
+                    {{"stage", "sweep"},
+                     {"steps_done", steps_done},
+                     {"steps_total", n},
+                     {"simulated_time", s.time},
+                     {"step", s.step}});
+    last_checkpoint = steps_done;
+  };
+  const Real start_time = state.time;
+  for (std::size_t k = next; k < n; ++k) {
+    protocols::AcStepParams p = sw.step;
+    p.omega = sw.omegas[k];
+    const std::int64_t steps_before = state.step;
+    auto wall0 = Clock::now();
+    ContextBridge bridge(env, [&](const protocols::StageProgress& pr) {
+      if (env.progress) {
+        const double secs = seconds_since(wall0);
+        env.progress({(done_weight + pr.fraction * weight[k]) / total_weight,
+                      state.time - start_time,
+                      secs > 0 ? double(state.step - steps_before) / secs : 0,
+                      msg("omega ", k + 1, "/", n)});
+      }
+    });
+    protocols::AcStepRecord r = protocols::run_ac_step(state, p, bridge.context);
+    result.steps += state.step - steps_before;
+    if (bridge.stop.load()) {
+      // The step is incomplete: it is recomputed from the last finished one after a restart.
+      if (boundary && last_checkpoint < k) checkpoint(*boundary, k);
+      result.status = StageStatus::interrupted;
+      return result;
+    }
+    trim_record(r, sw.series);
+    const std::string file = partial + "/" + msg("step_", k, ".h5");
+    write_artifact_file(file, step_artifact(r));
+    record_sums.resize(k);
+    record_sums.push_back(sha256_file_hex(file));
+    records.push_back(std::move(r));
+    done_weight += weight[k];
+    if ((k + 1 - last_checkpoint) >= std::size_t(every) || k + 1 == n) {
+      checkpoint(state, k + 1);
+      boundary.reset();
+    } else {
+      boundary = state;
+    }
+    if (env.interrupted() && k + 1 < n) {
+      if (boundary && last_checkpoint < k + 1) checkpoint(*boundary, k + 1);
+      result.status = StageStatus::interrupted;
+      return result;
+    }
+  }
+  Json meta = {{"stress", sw.step.stress},
+               {"amplitude", sw.step.amplitude},
+               {"friction", sw.friction},
+               {"periods", sw.step.periods},
+               {"averaging_periods", sw.step.averaging_periods},
+               {"samples_per_period", sw.step.samples_per_period},
+               {"series", sw.series == SeriesStorage::window ? "window" : "full"}};
+  write_artifact_file(staging + "/" + kDataFile, sweep_artifact(records, meta));
+  write_final_state(staging, state);
+  return result;
+}
+
+}  // namespace gs::pipeline

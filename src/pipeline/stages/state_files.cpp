@@ -1,0 +1,61 @@
+#include "pipeline/stages/state_files.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "io/hdf5/atomic_write.hpp"
+#include "io/hdf5/checkpoint.hpp"
+
+namespace gs::pipeline {
+
+namespace fs = std::filesystem;
+
+dem::DemState load_entry_state(const CacheStore& store, const std::string& key) {
+  return io::read_checkpoint(store.entry_dir(key) + "/" + kStateFile);
+}
+
+Artifact load_entry_artifact(const CacheStore& store, const std::string& key) {
+  return read_artifact_file(store.entry_dir(key) + "/" + kDataFile);
+}
+
+void save_checkpoint(const CacheStore& store, const std::string& key, const dem::DemState& state,
+                     const nlohmann::json& extra, const nlohmann::json& progress) {
+  const std::string dir = store.partial_dir(key);
+  fs::create_directories(dir);
+  io::write_checkpoint(dir + "/" + kCheckpointFile, state, extra);
+  io::write_atomically(dir + "/" + kProgressFile, [&](const std::string& temporary) {
+    std::ofstream out(temporary);
+    out << progress.dump() << '\n';
+    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
+  });
+}
+
+std::optional<Checkpoint> load_checkpoint(const CacheStore& store, const std::string& key,
+                                          const std::function<void(const std::string&)>& warn) {
+  const std::string path = store.partial_dir(key) + "/" + kCheckpointFile;
+  if (!fs::exists(path)) return std::nullopt;
+  try {
+    Checkpoint c;
+    c.state = io::read_checkpoint(path, &c.extra);
+    if (!c.extra.is_object())
+      throw InputError(msg(path, ": the checkpoint has no progress record"));
+    return c;
+  } catch (const InputError& e) {
+    if (warn) warn(msg("checkpoint ", path, " is unusable (", e.what(), "); the node restarts"));
+    store.remove_partial(key);
+    return std::nullopt;
+  }
+}
+
+nlohmann::json read_progress(const CacheStore& store, const std::string& key) {
+  std::ifstream in(store.partial_dir(key) + "/" + kProgressFile);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;
+  }
+}
+
+}  // namespace gs::pipeline

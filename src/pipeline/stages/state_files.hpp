@@ -1,0 +1,45 @@
+#pragma once
+// DEM states and artifacts in cache entries and partial directories.
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "dem/state/dem_state.hpp"
+#include "pipeline/store/artifact.hpp"
+#include "pipeline/store/cache_store.hpp"
+
+namespace gs::pipeline {
+
+inline constexpr const char* kDataFile = "data.h5";
+inline constexpr const char* kStateFile = "state.h5";
+inline constexpr const char* kSnapshotFile = "snapshot.h5";
+inline constexpr const char* kCheckpointFile = "checkpoint.h5";
+inline constexpr const char* kProgressFile = "progress.json";
+
+/// The final state stored in a (valid) entry.
+dem::DemState load_entry_state(const CacheStore& store, const std::string& key);
+/// The artifact stored in a (valid) entry.
+Artifact load_entry_artifact(const CacheStore& store, const std::string& key);
+
+struct Checkpoint {
+  dem::DemState state;
+  nlohmann::json extra;
+};
+
+/// Writes partial/<key>/checkpoint.h5 (atomically) and a small progress.json beside it that
+/// `status` reads without opening the state.
+void save_checkpoint(const CacheStore& store, const std::string& key, const dem::DemState& state,
+                     const nlohmann::json& extra, const nlohmann::json& progress);
+
+/// The node's checkpoint, or nullopt when there is none. An unreadable or corrupt checkpoint is
+/// reported through `warn`, removed with the rest of the partial directory, and treated as none.
+std::optional<Checkpoint> load_checkpoint(const CacheStore& store, const std::string& key,
+                                          const std::function<void(const std::string&)>& warn);
+
+/// progress.json of a partial node, or null.
+nlohmann::json read_progress(const CacheStore& store, const std::string& key);
+
+}  // namespace gs::pipeline

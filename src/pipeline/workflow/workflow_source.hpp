@@ -1,0 +1,24 @@
+#pragma once
+// Where a campaign comes from: a workflow file, or the embedded copy of workflows/demo.json.
+
+#include <string>
+
+#include "pipeline/graph/campaign.hpp"
+#include "pipeline/workflow/workflow.hpp"
+
+namespace gs::pipeline {
+
+struct LoadedWorkflow {
+  std::string source;  ///< the file, or "(embedded workflows/demo.json)"
+  Workflow workflow;
+  Campaign campaign;
+};
+
+/// Validates and expands; an empty `file` loads the embedded demo. Throws gs::InputError, with
+/// the file name, on any problem; nothing is written.
+LoadedWorkflow load_campaign(const std::string& file);
+
+/// The embedded demo workflow's JSON text.
+const char* embedded_demo_json();
+
+}  // namespace gs::pipeline

@@ -1,0 +1,16 @@
+if(NOT TARGET grainsweep_pipeline)
+  return()
+endif()
+grainsweep_add_test(NAME test_pipeline LABEL unit LIBS grainsweep_pipeline SOURCES
+  test_sha256.cpp
+  test_canonical_json.cpp
+  test_workflow_validation.cpp
+  test_campaign_keys.cpp
+  test_store.cpp
+  test_incremental.cpp
+  test_resume.cpp
+  test_gc.cpp
+)
+# The resume tests run the real binary as a child process.
+add_dependencies(test_pipeline grainsweep)
+target_compile_definitions(test_pipeline PRIVATE GS_GRAINSWEEP_BIN="$<TARGET_FILE:grainsweep>")

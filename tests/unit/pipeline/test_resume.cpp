@@ -1,0 +1,130 @@
+// Resumability of the grainsweep binary: a run killed (SIGKILL) or interrupted (SIGINT) in the
+// middle of a sweep, then restarted with the same command, exports exactly the same bytes as an
+// uninterrupted run in another cache.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "run_helpers.hpp"
+#include "tiny_workflow.hpp"
+
+namespace gs::pipeline {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A sweep checkpoint exists under cache/partial (progress.json of stage "sweep").
+bool sweep_checkpoint_exists(const std::string& cache) {
+  std::error_code ec;
+  for (auto it = fs::directory_iterator(cache + "/partial", ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    const std::string progress = test::read_file(it->path().string() + "/progress.json");
+    if (progress.find("\"sweep\"") != std::string::npos &&
+        fs::exists(it->path().string() + "/checkpoint.h5"))
+      return true;
+  }
+  return false;
+}
+
+class Resume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    nlohmann::json doc = test::tiny_workflow();
+    doc["cycles"]["enabled"] = false;  // not what is tested here
+    doc["sweeps"][0]["frequencies"]["count"] = 8;
+    workflow_ = test::write_json(dir_ + "/tiny.json", doc);
+    log_ = dir_ + "/log.txt";
+  }
+  /// Runs uninterrupted into cache "reference" and exports it.
+  std::string reference_export() {
+    const std::string cache = dir_ + "/reference", out = dir_ + "/reference-export";
+    EXPECT_EQ(test::run_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_), 0);
+    EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
+    return out;
+  }
+  void expect_same_exports(const std::string& a, const std::string& b) {
+    const auto files = test::files_under(a);
+    EXPECT_EQ(files, test::files_under(b));
+    EXPECT_GT(files.size(), 10u);
+    for (const std::string& f : files) {
+      if (f.find("snapshot") != std::string::npos) continue;  // HDF5 files carry timestamps
+      EXPECT_EQ(test::read_file(a + "/" + f), test::read_file(b + "/" + f)) << f;
+    }
+  }
+  std::string dir_, workflow_, log_;
+};
+
+TEST_F(Resume, KilledMidSweepResumesBitwise) {
+  const std::string reference = reference_export();
+  const std::string cache = dir_ + "/killed";
+  const pid_t pid = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(test::wait_until(pid, [&] { return sweep_checkpoint_exists(cache); }))
+      << "the run ended before its first sweep checkpoint; see " << log_;
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(test::wait_child(pid), 128 + SIGKILL);
+  // status sees the interrupted sweep as partial, with its checkpoint.
+  const std::string status_log = dir_ + "/status.txt";
+  EXPECT_EQ(test::run_grainsweep({"status", workflow_, "--cache", cache}, status_log), 0);
+  const std::string status = test::read_file(status_log);
+  EXPECT_NE(status.find("partial"), std::string::npos) << status;
+  EXPECT_NE(status.find("checkpoint after"), std::string::npos) << status;
+  EXPECT_NE(status.find("total: "), std::string::npos) << status;
+  // The restart must resume at least one sweep from its checkpoint.
+  const std::string resumed_log = dir_ + "/resumed.txt";
+  EXPECT_EQ(test::run_grainsweep({"run", workflow_, "--cache", cache}, resumed_log), 0);
+  EXPECT_NE(test::read_file(resumed_log).find("(resumed)"), std::string::npos)
+      << test::read_file(resumed_log);
+  const std::string out = dir_ + "/killed-export";
+  EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
+  expect_same_exports(reference, out);
+}
+
+TEST_F(Resume, InterruptStopsCleanlyAndResumesBitwise) {
+  const std::string reference = reference_export();
+  const std::string cache = dir_ + "/interrupted";
+  const std::string first_log = dir_ + "/first.txt";
+  const pid_t pid = test::spawn_grainsweep({"run", workflow_, "--cache", cache}, first_log);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(test::wait_until(pid, [&] { return sweep_checkpoint_exists(cache); }));
+  ::kill(pid, SIGINT);
+  EXPECT_EQ(test::wait_child(pid), 130) << test::read_file(first_log);
+  EXPECT_NE(test::read_file(first_log).find("checkpoint kept"), std::string::npos)
+      << test::read_file(first_log);
+  EXPECT_TRUE(fs::is_empty(cache + "/tmp"));
+  EXPECT_EQ(test::run_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_), 0);
+  const std::string out = dir_ + "/interrupted-export";
+  EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
+  expect_same_exports(reference, out);
+}
+
+TEST_F(Resume, InvalidWorkflowWritesNothing) {
+  const std::string bad = test::write_json(
+      dir_ + "/bad.json", nlohmann::json::parse(R"({"samples": {"stresses": [1e5, -1]}})"));
+  const std::string cache = dir_ + "/never-created";
+  EXPECT_EQ(test::run_grainsweep({"run", bad, "--cache", cache}, log_), 2);
+  EXPECT_FALSE(fs::exists(cache));
+  EXPECT_EQ(test::run_grainsweep({"validate", bad}, log_), 2);
+  const std::string log = test::read_file(log_);
+  EXPECT_NE(log.find("samples.stresses[1]"), std::string::npos) << log;
+}
+
+TEST_F(Resume, SecondProcessOnTheSameCacheFailsClearly) {
+  const std::string cache = dir_ + "/shared";
+  const pid_t pid = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_);
+  ASSERT_GT(pid, 0);
+  ASSERT_TRUE(test::wait_until(pid, [&] {
+    return fs::exists(cache + "/lock") && !test::read_file(cache + "/lock").empty();
+  }));
+  const std::string second = dir_ + "/second.txt";
+  EXPECT_EQ(test::run_grainsweep({"run", workflow_, "--cache", cache}, second), 2);
+  EXPECT_NE(test::read_file(second).find("is in use by grainsweep run (pid"), std::string::npos)
+      << test::read_file(second);
+  ::kill(pid, SIGKILL);
+  test::wait_child(pid);
+}
+
+}  // namespace
+}  // namespace gs::pipeline
