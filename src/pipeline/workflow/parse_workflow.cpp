@@ -390,7 +390,7 @@ void parse_analysis(JsonReader& r, AnalysisSpec& a) {
   }
   if (auto s = r.object("moduli")) {
     a.moduli_relation = s->choice("relation", {"paper_as_written", "uniaxial_strain"},
-                                  "paper_as_written") == "paper_as_written"
+                                  "uniaxial_strain") == "paper_as_written"
                             ? analysis::CompressionRelation::PaperAsWritten
                             : analysis::CompressionRelation::UniaxialStrain;
     a.power_law_confidence = s->number("confidence", a.power_law_confidence, 0.0, 1.0);

@@ -71,7 +71,9 @@ struct AnalysisSpec {
   analysis::HertzScalingOptions hertz;
   StrainAxisChoice hertz_axis = StrainAxisChoice::local_strain;
   int hertz_mode = 0;  ///< tracked mode id collapsed across stresses (0: the first resonance)
-  analysis::CompressionRelation moduli_relation = analysis::CompressionRelation::PaperAsWritten;
+  /// Eq. (6) read for uniaxial strain, since x and z are periodic (lateral strain zero); the
+  /// protocol command uses the same reading. "paper_as_written" gives the printed form.
+  analysis::CompressionRelation moduli_relation = analysis::CompressionRelation::UniaxialStrain;
   Real power_law_confidence = 0.95;
 };
 
