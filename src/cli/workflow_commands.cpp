@@ -25,7 +25,9 @@ struct Options {
   std::vector<std::string> workflows;
   std::string cache = "grainsweep-cache";
   std::string to;
-  double rate = 3e6;  // bead-steps/s per core measured by the demo on 2 cores (README)
+  // Bead-steps/s per core: the demo ran at about 4.9e6 on 2 loaded cores, `grainsweep bench run`
+  // gives 5.9e6 on the 4100-bead packing.
+  double rate = 5e6;
   int threads = 0;
   bool wait = false;
   bool dry_run = false;

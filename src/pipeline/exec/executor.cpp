@@ -51,10 +51,12 @@ int default_threads() {
 
 namespace {
 
-/// What travels along an edge: which node finished, and whether its artifact exists.
+/// What travels along an edge: the key of the artifact a node left in the cache (empty when
+/// it has none: failed, interrupted or skipped), and which node sent it.
 struct Msg {
   std::size_t node = 0;
   bool ok = true;
+  std::string key;
 };
 struct Token {};
 
@@ -153,7 +155,7 @@ class Run {
         return {};
       }
       fired = true;
-      return {Campaign::npos, true};
+      return {Campaign::npos, true, ""};
     });
     for (std::size_t k = 0; k < n; ++k)
       if (c_.nodes[k].inputs.empty()) flow::make_edge(source, *gates[k]);
@@ -166,13 +168,17 @@ class Run {
   void gate(std::size_t k, const Msg& m, Gate::output_ports_type& out) {
     const NodeSpec& node = c_.nodes[k];
     if (!m.ok) input_failed_[k] = true;
+    // The stage reads its inputs by the keys in its spec; the keys that arrive must be those.
+    if (m.ok && m.node != Campaign::npos)
+      GS_ASSERT(m.key == c_.nodes[m.node].key, "edge from ", c_.nodes[m.node].label,
+                " carried another key");
     const std::size_t expected = node.inputs.empty() ? 1 : node.inputs.size();
     if (++arrived_[k] < expected) return;
     NodeReport& r = reports_[k];
     if (input_failed_[k]) {
       r.outcome = NodeOutcome::skipped;
       obs_.finished(node, r);
-      std::get<1>(out).try_put({k, false});
+      std::get<1>(out).try_put({k, false, ""});
       return;
     }
     bool cached = false;
@@ -184,10 +190,10 @@ class Run {
     if (cached) {
       r.outcome = NodeOutcome::cached;
       obs_.finished(node, r);
-      std::get<1>(out).try_put({k, true});
+      std::get<1>(out).try_put({k, true, node.key});
       return;
     }
-    std::get<0>(out).try_put({k, true});
+    std::get<0>(out).try_put({k, true, ""});
   }
 
   Msg work(std::size_t k) {
@@ -196,7 +202,7 @@ class Run {
     if (opt_.interrupt && opt_.interrupt->load()) {
       r.outcome = NodeOutcome::interrupted;  // never started
       obs_.finished(node, r);
-      return {k, false};
+      return {k, false, ""};
     }
     const bool dem = node.dem();
     if (dem) {
@@ -245,7 +251,8 @@ class Run {
     }
     if (dem) --live_dem_;
     obs_.finished(node, r);
-    return {k, r.outcome == NodeOutcome::ran};
+    const bool ok = r.outcome == NodeOutcome::ran;
+    return {k, ok, ok ? node.key : std::string()};
   }
 
   const Campaign& c_;

@@ -1,7 +1,7 @@
 #pragma once
 // Execution of a campaign as a oneTBB flow graph that mirrors the expansion: one gate and one
-// work node per campaign node, one edge per dependency. Edges carry node indices (the key of a
-// node's artifact is its NodeSpec::key); stages read their inputs from the cache.
+// work node per campaign node, one edge per dependency. Edges carry artifact keys (with the
+// sending node's index); stages read their inputs from the cache by key, never from memory.
 //
 //   input_node (fires once) -> gate(roots)
 //   gate(k): multifunction_node, serial; collects one message per input, then either reports

@@ -1,5 +1,6 @@
 #include "pipeline/report/status.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/error.hpp"
@@ -90,12 +91,19 @@ void print_status(std::FILE* out, const Campaign& c, const CampaignStatus& s, do
                c.nodes.size(), s.count(NodeState::cached), s.count(NodeState::partial),
                s.count(NodeState::pending), s.count(NodeState::corrupt),
                format_count(s.stored_values).c_str(), double(s.stored_values) * 8 / 1e9);
+  auto hours = [](double seconds) {
+    const double h = seconds / 3600;
+    if (h >= 100) return format_count(std::llround(h));
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.3g", h);
+    return std::string(buffer);
+  };
   std::fprintf(out,
-               "total: %s DEM steps, %s bead-steps, about %.3g core-hours (%s on %d threads) at "
-               "%.3g bead-steps/s per core; still to run: %s DEM steps, about %.3g core-hours\n",
+               "total: %s DEM steps, %s bead-steps, about %s core-hours (%s on %d threads) at "
+               "%.3g bead-steps/s per core; still to run: %s DEM steps, about %s core-hours\n",
                format_count(s.total_steps).c_str(), format_count(s.total_bead_steps).c_str(),
-               core_seconds / 3600, format_duration(core_seconds / threads).c_str(), threads, rate,
-               format_count(s.remaining_steps).c_str(), remaining / 3600);
+               hours(core_seconds).c_str(), format_duration(core_seconds / threads).c_str(),
+               threads, rate, format_count(s.remaining_steps).c_str(), hours(remaining).c_str());
 }
 
 }  // namespace gs::pipeline
