@@ -221,7 +221,8 @@ void write_file_bytes(const std::string& path, const std::vector<char>& bytes) {
 std::unique_lock<std::recursive_mutex> lock_library() {
   static std::recursive_mutex mutex;
   std::unique_lock<std::recursive_mutex> lock(mutex);
-  static const bool silenced = [] {
+  // thread_local: HDF5 keeps one error stack per thread, so each thread silences its own.
+  thread_local const bool silenced = [] {
     // Errors reach the user as exceptions with the stack's text; HDF5's own dump would repeat
     // them on stderr, unasked.
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
