@@ -16,6 +16,7 @@
 #   SCENE       benchmark scene (data/bench/packed_4100.json)
 #   STEPS       timed steps per run (3000)     WARMUP  untimed steps first (200)
 #   ROUNDS      rounds, at least 3 (3)         MPIRUN_FLAGS  extra mpirun flags ("")
+#   SETTLE_S    pause before each run [s] (1)
 set -euo pipefail
 
 repo=$(cd "$(dirname "$0")/../.." && pwd)
@@ -48,9 +49,13 @@ ly=$(awk '$3 == "ylo" { print $2 }' "$work/packed.data")
 root_flag=()
 [[ $(id -u) -eq 0 ]] && root_flag=(--allow-run-as-root)
 
+# A short pause before each run lets the previous one's processes (mpirun's daemons) finish.
+settle() { sleep "${SETTLE_S:-1}"; }
+
 # grainsweep speed [particle-steps/s]; $1 = threads, $2 = variant.
 run_gs() {
   local out
+  settle
   out=$("$gs" bench run --scene "$scene" --steps "$steps" --warmup "$warmup" --threads "$1" \
     --variant "$2") || die "grainsweep bench run failed (threads $1, variant $2)"
   sed -n 's/^particle_steps_per_s=//p' <<< "$out" | tail -1
@@ -61,6 +66,7 @@ run_lg() {
   local cmd=(liggghts -in "$input" -var data packed.data -var steps "$steps" -var warmup "$warmup"
     -var ly "$ly" -log none)
   [[ $1 -gt 1 ]] && cmd=(mpirun "${root_flag[@]}" "${mpirun_flags[@]}" -np "$1" "${cmd[@]}")
+  settle
   (cd "$work" && "${cmd[@]}" > "lg_$1.out" 2>&1) ||
     die "LIGGGHTS failed ($1 processes); its output: $(tail -5 "$work/lg_$1.out")"
   # Loop time of X on P procs for N steps with M atoms
@@ -73,6 +79,9 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f\n", a / b }'; }
 
 echo "grainsweep vs LIGGGHTS 3.8: $(basename "$scene"), $steps timed steps after $warmup warm-up steps"
 echo "machine: $(nproc) cores; $(uptime | sed 's/.*load/load/')"
+# Other work on the machine disturbs the timings (MPI's busy-waiting suffers most): say so.
+awk -v l="$(cut -d' ' -f1 /proc/loadavg)" -v n="$(nproc)" 'BEGIN { if (l > 0.5 * n)
+  printf "WARNING: 1-minute load %.2f on %d cores before the first run: timings are disturbed\n", l, n }'
 echo "grainsweep: $gs"
 echo "LIGGGHTS: $(command -v liggghts), serial for 1 core, mpirun -np 2 for 2 cores"
 echo
