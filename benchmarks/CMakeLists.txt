@@ -1,6 +1,5 @@
 foreach(bench analysis dem)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt AND
-     (GRAINSWEEP_WITH_ANALYSIS OR NOT bench STREQUAL "analysis"))
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt)
     add_subdirectory(${bench})
   endif()
 endforeach()

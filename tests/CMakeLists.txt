@@ -13,8 +13,7 @@ function(grainsweep_add_test)
 endfunction()
 
 foreach(dir unit/analysis unit/dem unit/io unit/protocols unit/pipeline validation)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND
-     (GRAINSWEEP_WITH_ANALYSIS OR NOT dir STREQUAL "unit/analysis"))
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
