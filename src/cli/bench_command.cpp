@@ -37,12 +37,8 @@ int prepare(const PrepareOptions& o) {
   dem::RandomPackingSpec spec;
   spec.count = o.beads;
   spec.seed = o.seed;
-  const double n_small = double(dem::small_bead_count(spec));
-  const double solid = 4.0 / 3.0 * std::numbers::pi *
-                       (n_small * std::pow(spec.radius_small, 3) +
-                        (o.beads - n_small) * std::pow(spec.radius_large, 3));
   spec.y_low = 0;
-  spec.y_high = solid / (s.box.area() * 0.3);
+  spec.y_high = dem::solid_volume(spec) / (s.box.area() * 0.3);
   s.walls[0].y = 0;
   s.walls[1].y = spec.y_high;
   const dem::RandomPackingReport report = dem::insert_random_packing(s, spec);

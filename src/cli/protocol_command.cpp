@@ -54,11 +54,10 @@ void prepare(const PrepareOptions& o) {
   pp.lx = pp.lz = o.box;
   dem::RandomPackingSpec spec;
   spec.count = o.beads;
-  const double n_small = double(dem::small_bead_count(spec));
-  const double solid =
-      4.0 / 3.0 * std::numbers::pi *
-      (n_small * std::pow(3e-4, 3) + (double(o.beads) - n_small) * std::pow(4e-4, 3));
-  pp.height = solid / (o.box * o.box * 0.3);  // insert at a packing fraction of 0.3
+  spec.radius_small = pp.radius_small;
+  spec.radius_large = pp.radius_large;
+  spec.mass_fraction_small = pp.mass_fraction_small;
+  pp.height = dem::solid_volume(spec) / (o.box * o.box * 0.3);  // insert at phi = 0.3
   json report;
   auto t0 = std::chrono::steady_clock::now();
   protocols::PackingResult packed = protocols::generate_packing(pp);

@@ -18,6 +18,13 @@ std::int64_t small_bead_count(const RandomPackingSpec& spec) {
   return std::llround(spec.count * ratio / (1 + ratio));
 }
 
+Real solid_volume(const RandomPackingSpec& spec) {
+  const Real n_small = Real(small_bead_count(spec));
+  return 4.0 / 3.0 * std::numbers::pi *
+         (n_small * std::pow(spec.radius_small, 3) +
+          (Real(spec.count) - n_small) * std::pow(spec.radius_large, 3));
+}
+
 namespace {
 
 /// Hash grid of accepted beads for overlap queries (cells of the largest diameter).

@@ -26,6 +26,9 @@ struct RandomPackingReport {
 /// nearest integer split of `count`.
 std::int64_t small_bead_count(const RandomPackingSpec& spec);
 
+/// Total solid volume of the beads the spec would insert [m^3].
+Real solid_volume(const RandomPackingSpec& spec);
+
 /// Appends the beads to state.particles (ids continue after existing ones; density from
 /// state.material). Large beads are inserted first (random insertion then reaches a denser
 /// packing), positions are drawn from a counter-based generator, so a seed gives the same packing
