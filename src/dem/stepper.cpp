@@ -13,14 +13,16 @@
 #include "dem/integrate/velocity_verlet.hpp"
 #include "dem/neighbor/contact_candidates.hpp"
 #include "dem/neighbor/neighbor_list.hpp"
+#include "dem/simd/pair_kernel.hpp"
 #include "dem/walls/wall_motion.hpp"
 
 namespace gs::dem {
 
 namespace {
 
-constexpr std::size_t kBeadBlock = 512;  // beads per block of the reductions (fixed: see header)
-constexpr std::size_t kPairGrain = 64;   // beads per task of the pair pass; any value, same result
+constexpr std::size_t kBeadBlock = 512;   // beads per block of the reductions (fixed: see header)
+constexpr std::size_t kPairGrain = 1024;  // candidates per task of the pair pass (a multiple of
+                                          // the lane count); any value, same result
 
 std::size_t block_count(std::size_t n) {
   return (n + kBeadBlock - 1) / kBeadBlock;
@@ -71,8 +73,6 @@ void Stepper::prepare() {
   }
   block_max_displacement_sq_.assign(blocks, 0);
   block_max_candidate_displacement_sq_.assign(blocks, 0);
-  force_i_side_.assign(n, Vec3::Zero());
-  torque_i_side_.assign(n, Vec3::Zero());
   // The material may have changed since the last call: all derived constants are recomputed.
   constants_ = make_contact_constants(s.material);
   wall_coefficients_.resize(n);
@@ -97,6 +97,16 @@ void Stepper::rebuild_candidates() {
   ++timers_.candidate_rebuilds;
 }
 
+void Stepper::store_pair_history() {
+  const CandidateLanes& l = candidates_.lanes;
+  PairContacts& pairs = state_.pairs;
+  for (std::size_t t = 0; t < candidates_.size(); ++t) {
+    const Index k = candidates_.pair[t];
+    pairs.tangential_displacement[k] = Vec3(l.xi_x[t], l.xi_y[t], l.xi_z[t]);
+    pairs.status[k] = l.status[t];
+  }
+}
+
 void Stepper::evaluate_forces() {
   const ModelVariant model = select_model(make_contact_constants(state_.material));
   arena_.execute([&] {
@@ -107,6 +117,7 @@ void Stepper::evaluate_forces() {
           const auto pair_history = state_.pairs.tangential_displacement;
           const WallContacts wall_history = state_.wall_contacts;
           compute_forces<decltype(m)>(false);
+          store_pair_history();  // the statuses are kept
           state_.pairs.tangential_displacement = pair_history;
           state_.wall_contacts = wall_history;
         },
@@ -158,10 +169,12 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
                                                     block_max_candidate_displacement_sq_.end());
     if (max_sq > half_skin_sq) {
       ScopedTimer timer(timing_, timers_.neighbor);
+      store_pair_history();
       build_neighbor_list(s);
       rebuild_candidates();
     } else if (max_candidate_sq > half_margin_sq) {
       ScopedTimer timer(timing_, timers_.neighbor);
+      store_pair_history();
       rebuild_candidates();
     }
     compute_forces<Model>(true);
@@ -169,6 +182,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     s.time += dt;
     ++s.step;
   }
+  store_pair_history();
   return done;
 }
 
@@ -176,54 +190,25 @@ template <class Model>
 void Stepper::compute_forces(bool second_half_kick) {
   DemState& s = state_;
   Particles& p = s.particles;
-  PairContacts& pairs = s.pairs;
   ContactCandidates& cand = candidates_;
   const std::size_t n = p.size();
   const ContactConstants& c = constants_;
   const Real dt = s.settings.dt;
   const Real overlap_limit = s.settings.overlap_limit;
 
-  // Pair pass, parallel over beads i: each pair (i, j > i) adds its force and torque on i to a
-  // local sum in list order and stores what j receives; j's sums are gathered in the bead pass.
-  // Stored j-side values are subtracted there, so an open pair (stored +0) changes no bit.
+  // Pair pass, parallel over candidates: each candidate (i, j > i) stores its force and torques
+  // (dem/simd/pair_kernel.hpp); the bead pass sums them per bead in a fixed order.
   {
     ScopedTimer timer(timing_, timers_.pair_forces);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kPairGrain), [&](const auto& range) {
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        const Vec3 x_i = p.position[i], v_i = p.velocity[i], w_i = p.angular_velocity[i];
-        const Real r_i = p.radius[i];
-        Vec3 f_i = Vec3::Zero(), t_i = Vec3::Zero();
-        for (Index t = cand.first_of[i]; t < cand.first_of[i + 1]; ++t) {
-          const Index j = cand.j[t], k = cand.pair[t];
-          const ContactCoefficients& cc = cand.coefficients[t];
-          const Vec3 d = x_i - p.position[j] + s.box.image_offset(cand.shift[t]);
-          const Real dist_sq = d.squaredNorm();
-          if (dist_sq >= cc.radius_sum * cc.radius_sum) {
-            if constexpr (Model::has_friction) pairs.tangential_displacement[k].setZero();
-            pairs.status[k] = ContactStatus::open;
-            cand.force_on_j[t].setZero();
-            cand.torque_on_j[t].setZero();
-            continue;
-          }
-          const Real dist = std::sqrt(dist_sq);
-          const Real overlap = cc.radius_sum - dist;
-          const Vec3 normal = d * (1.0 / dist);
-          const Real r_j = p.radius[j];
-          const ContactResult r = evaluate_contact<Model>(
-              c, cc, dt, normal, overlap, v_i - p.velocity[j], w_i, p.angular_velocity[j],
-              r_i - 0.5 * overlap, r_j - 0.5 * overlap, cc.rolling_lever,
-              pairs.tangential_displacement[k]);
-          pairs.status[k] = r.status;
-          f_i += r.force;
-          t_i += r.torque_i;
-          cand.force_on_j[t] = r.force;       // j receives -force
-          cand.torque_on_j[t] = -r.torque_j;  // j receives +torque_j
-          if (overlap > overlap_limit * std::min(r_i, r_j))
-            fault_.store(true, std::memory_order_relaxed);
-        }
-        force_i_side_[i] = f_i;
-        torque_i_side_[i] = t_i;
-      }
+    CandidateLanes& lanes = cand.lanes;
+    const PairParticles view{p.position.data()->data(), p.velocity.data()->data(),
+                             p.angular_velocity.data()->data(), p.radius.data()};
+    const std::size_t chunks = (lanes.padded_size() + kPairGrain - 1) / kPairGrain;
+    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
+      const std::size_t begin = chunk * kPairGrain;
+      const std::size_t end = std::min(lanes.padded_size(), begin + kPairGrain);
+      if (pair_range<Model>(c, dt, overlap_limit, view, lanes, begin, end))
+        fault_.store(true, std::memory_order_relaxed);
     });
   }
 
@@ -234,11 +219,17 @@ void Stepper::compute_forces(bool second_half_kick) {
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
     for (std::size_t k = begin; k < end; ++k) {
-      Vec3 f = force_i_side_[k], t = torque_i_side_[k];
+      const CandidateLanes& l = cand.lanes;
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      for (Index e = cand.first_of[k]; e < cand.first_of[k + 1]; ++e) {
+        f += Vec3(l.force_x[e], l.force_y[e], l.force_z[e]);
+        t += Vec3(l.torque_i_x[e], l.torque_i_y[e], l.torque_i_z[e]);
+      }
+      // j sides by subtraction: an open candidate's stored +0 changes no bit.
       for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
         const Index entry = cand.as_j[e];
-        f -= cand.force_on_j[entry];
-        t -= cand.torque_on_j[entry];
+        f -= Vec3(l.force_x[entry], l.force_y[entry], l.force_z[entry]);
+        t -= Vec3(l.torque_j_x[entry], l.torque_j_y[entry], l.torque_j_z[entry]);
       }
       const Real r = p.radius[k];
       for (int side = 0; side < 2; ++side) {
@@ -257,7 +248,9 @@ void Stepper::compute_forces(bool second_half_kick) {
           ++wall_contacts[side];
           s.wall_contacts.status[side][k] = res.status;
           if (overlap > overlap_limit * r) fault_.store(true, std::memory_order_relaxed);
-        } else {
+        } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
+          // Most beads are away from the walls: write only on the transition to open (an open
+          // contact's history is already zero).
           if constexpr (Model::has_friction) xi.setZero();
           s.wall_contacts.status[side][k] = ContactStatus::open;
         }
@@ -269,8 +262,10 @@ void Stepper::compute_forces(bool second_half_kick) {
       if (second_half_kick)
         half_kick(p.velocity[k], p.angular_velocity[k], f, t, p.inv_mass[k], p.inv_inertia[k], dt);
       const Real y = p.position[k].y();
-      const bool finite = p.position[k].allFinite() && p.velocity[k].allFinite() &&
-                          p.angular_velocity[k].allFinite();
+      // One test for nine values: a sum is finite only if every term is (an overflow of the sum
+      // would need magnitudes near 1e308, far outside any physical state).
+      const bool finite =
+          std::isfinite(p.position[k].sum() + p.velocity[k].sum() + p.angular_velocity[k].sum());
       if (!finite || y < s.walls[0].y || y > s.walls[1].y)
         fault_.store(true, std::memory_order_relaxed);
     }
@@ -289,7 +284,10 @@ void Stepper::compute_forces(bool second_half_kick) {
     s.walls[side].force = total;
     s.walls[side].contacts = contacts;
   }
-  if (fault_.exchange(false)) raise_numerical_error();
+  if (fault_.exchange(false)) {
+    store_pair_history();
+    raise_numerical_error();
+  }
 }
 void Stepper::raise_numerical_error() const {
   const DemState& s = state_;

@@ -49,6 +49,8 @@ class Stepper {
   void compute_forces(bool second_half_kick);
   void prepare();
   void rebuild_candidates();
+  /// Copies the candidates' working history and status back to state_.pairs (see contacts.hpp).
+  void store_pair_history();
   void raise_numerical_error() const;
 
   DemState& state_;
@@ -60,7 +62,6 @@ class Stepper {
   ContactCandidates candidates_;              // derived from state_.pairs, see contacts.hpp
   std::vector<Vec3> position_at_candidates_;  // positions when candidates_ was built
   std::vector<ContactCoefficients> wall_coefficients_;  // per bead
-  std::vector<Vec3> force_i_side_, torque_i_side_;      // per bead, sums over pairs (i, j>i)
   // Per-block partial results, reduced in block order (deterministic for any thread count).
   std::vector<Vec3> block_wall_force_[2];
   std::vector<Index> block_wall_contacts_[2];

@@ -41,13 +41,37 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
   for (std::size_t i = 0; i < n; ++i) out.first_of[i + 1] = out.first_of[i] + count[i];
   out.j.resize(m);
   out.shift.resize(m);
-  out.coefficients.resize(m);
+  CandidateLanes& l = out.lanes;
+  const std::size_t padded =
+      (m + CandidateLanes::kLanes - 1) / CandidateLanes::kLanes * CandidateLanes::kLanes;
+  // Zero fill gives the inert padding candidate and a zero start for the per-step results.
+  for (auto* v : {&l.i, &l.j}) v->assign(padded, 0);
+  for (auto* v : {&l.offset_x, &l.offset_z, &l.radius_sum, &l.normal, &l.damping, &l.rolling_lever,
+                  &l.xi_x, &l.xi_y, &l.xi_z, &l.force_x, &l.force_y, &l.force_z, &l.torque_i_x,
+                  &l.torque_i_y, &l.torque_i_z, &l.torque_j_x, &l.torque_j_y, &l.torque_j_z})
+    v->assign(padded, 0.0);
+  l.status.assign(padded, ContactStatus::open);
   tbb::parallel_for(std::size_t(0), m, [&](std::size_t t) {
     const Index k = out.pair[t];
     const Index i = pairs.i[k], j = pairs.j[k];
     out.j[t] = j;
     out.shift[t] = s.box.image_code(p.position[i] - p.position[j]);
-    out.coefficients[t] = pair_coefficients(c, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
+    const Vec3& offset = s.box.image_offset(out.shift[t]);
+    const ContactCoefficients cc =
+        pair_coefficients(c, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
+    l.i[t] = i;
+    l.j[t] = j;
+    l.offset_x[t] = offset.x();
+    l.offset_z[t] = offset.z();
+    l.radius_sum[t] = cc.radius_sum;
+    l.normal[t] = cc.normal;
+    l.damping[t] = cc.damping;
+    l.rolling_lever[t] = cc.rolling_lever;
+    const Vec3& xi = pairs.tangential_displacement[k];
+    l.xi_x[t] = xi.x();
+    l.xi_y[t] = xi.y();
+    l.xi_z[t] = xi.z();
+    l.status[t] = pairs.status[k];
   });
   out.as_j_start.assign(n + 1, 0);
   for (Index j : out.j) ++out.as_j_start[j + 1];
@@ -55,8 +79,6 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
   out.as_j.resize(m);
   std::vector<Index> fill(out.as_j_start.begin(), out.as_j_start.end() - 1);
   for (std::size_t t = 0; t < m; ++t) out.as_j[fill[out.j[t]]++] = Index(t);
-  out.force_on_j.assign(m, Vec3::Zero());
-  out.torque_on_j.assign(m, Vec3::Zero());
 }
 
 }  // namespace gs::dem

@@ -43,20 +43,41 @@ struct ContactCoefficients {
   Real rolling_lever;  ///< R* [m] (bead-wall: unused, the lever is r - delta/2)
 };
 
+/// The thin list's per-candidate data in structure-of-arrays form, candidate order, for the
+/// vectorised pair pass (dem/simd/pair_kernel.hpp). Every array has padded_size() entries, a
+/// multiple of kLanes; the padding entries are the inert candidate i = j = 0, radius_sum = 0,
+/// which never touches.
+struct CandidateLanes {
+  static constexpr std::size_t kLanes = 4;  ///< doubles per AVX2 register
+
+  std::vector<Index> i, j;
+  std::vector<Real> offset_x, offset_z;  ///< periodic image offset of j [m] (its y part is 0)
+  std::vector<Real> radius_sum, normal, damping, rolling_lever;  ///< see ContactCoefficients
+  /// Working copy of the pair's history xi [m] and status, loaded from PairContacts when the list
+  /// is built and stored back by the stepper (Stepper::store_pair_history), so that PairContacts
+  /// stays the state of record between runs.
+  std::vector<Real> xi_x, xi_y, xi_z;
+  std::vector<ContactStatus> status;
+  // Per-step results: force on i (j receives its negative), torque on i, and the torque on j
+  // negated (j subtracts it, so an open candidate's +0 changes no bit of j's sum).
+  std::vector<Real> force_x, force_y, force_z;           ///< [N]
+  std::vector<Real> torque_i_x, torque_i_y, torque_i_z;  ///< [N m]
+  std::vector<Real> torque_j_x, torque_j_y, torque_j_z;  ///< [N m], negated
+
+  std::size_t padded_size() const { return i.size(); }
+};
+
 struct ContactCandidates {
   std::vector<Index> pair;          ///< index into PairContacts, increasing
   std::vector<Index> j;             ///< partner of the pair's i
   std::vector<std::uint8_t> shift;  ///< periodic image of j, see PeriodicBox::image_offset
-  std::vector<ContactCoefficients> coefficients;
+  CandidateLanes lanes;             ///< per-candidate constants, history and results
   /// first_of[p] .. first_of[p+1]: candidates whose i is p; as_j_start/as_j: candidates whose j is
   /// p, in increasing order. These fix the order of every bead's force sum, which is what makes
   /// results independent of the thread count.
   std::vector<Index> first_of;
   std::vector<Index> as_j_start;
   std::vector<Index> as_j;
-  // Per-step results for the j side (the i side is summed on the fly).
-  std::vector<Vec3> force_on_j;   ///< [N]
-  std::vector<Vec3> torque_on_j;  ///< [N m]
 
   std::size_t size() const { return pair.size(); }
 };

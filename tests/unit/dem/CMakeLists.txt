@@ -3,5 +3,6 @@ grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_contact_kernels.cpp
   test_motion_law.cpp
   test_neighbor_list.cpp
+  test_pair_kernel.cpp
   test_random_packing.cpp
 )

@@ -1,0 +1,203 @@
+// The pair pass of dem/simd/pair_kernel.hpp (AVX2 and scalar) against the scalar contact law
+// evaluate_contact applied candidate by candidate, on random contacts that mix open, sticking and
+// slipping ones, with a candidate count that is not a multiple of the lane count.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "dem/contact/contact_model.hpp"
+#include "dem/contact/mixing.hpp"
+#include "dem/material.hpp"
+#include "dem/simd/pair_kernel.hpp"
+
+namespace gs::dem {
+namespace {
+
+struct Scene {
+  std::vector<Vec3> position, velocity, spin;
+  std::vector<Real> radius, mass;
+  CandidateLanes lanes;
+  std::size_t count = 0;  // real candidates; lanes.padded_size() is the next multiple of 4
+};
+
+// Each candidate has its own two beads, at a distance drawn around contact (about a third open)
+// and through a periodic image offset, with a random history whose size spans sticking and
+// slipping.
+Scene make_scene(const ContactConstants& c, std::size_t candidates, std::uint64_t seed) {
+  Scene s;
+  const CounterRng rng(seed, 0);
+  std::uint64_t draw = 0;
+  auto u = [&] { return rng.uniform(draw++) - 0.5; };  // in [-0.5, 0.5)
+  const std::size_t beads = 2 * candidates;
+  for (std::size_t k = 0; k < beads; ++k) {
+    s.radius.push_back(1.5e-4 * (1 + 0.4 * u()));
+    s.mass.push_back(2500 * 4.18879 * std::pow(s.radius.back(), 3));
+    s.position.push_back(Vec3(u(), u(), u()) * 1e-3);
+    s.velocity.push_back(Vec3(u(), u(), u()) * 0.2);
+    // Some beads do not spin: the rolling term's zero-spin branch must be hit.
+    s.spin.push_back(k % 7 == 0 ? Vec3(Vec3::Zero()) : Vec3(Vec3(u(), u(), u()) * 400.0));
+  }
+  s.count = candidates;
+  const std::size_t padded = (candidates + 3) / 4 * 4;
+  CandidateLanes& l = s.lanes;
+  for (auto* v : {&l.i, &l.j}) v->assign(padded, 0);
+  for (auto* v : {&l.offset_x, &l.offset_z, &l.radius_sum, &l.normal, &l.damping, &l.rolling_lever,
+                  &l.xi_x, &l.xi_y, &l.xi_z, &l.force_x, &l.force_y, &l.force_z, &l.torque_i_x,
+                  &l.torque_i_y, &l.torque_i_z, &l.torque_j_x, &l.torque_j_y, &l.torque_j_z})
+    v->assign(padded, 0.0);
+  l.status.assign(padded, ContactStatus::open);
+  for (std::size_t t = 0; t < candidates; ++t) {
+    const Index i = Index(2 * t), j = Index(2 * t + 1);
+    const Real lx = 2e-3, lz = 3e-3;
+    const Real ox = (t % 3 == 0) ? lx : 0.0, oz = (t % 5 == 0) ? -lz : 0.0;
+    const Vec3 dir = Vec3(u(), u(), u()).normalized();
+    // Negative: overlap up to 3 um; positive: open. Overlaps below 0.1 um are avoided: there a
+    // rounding of |d| (about 1e-16 (r_i + r_j)) alone moves the force by more than 1e-12
+    // relative, whichever way either pass rounds.
+    Real gap = (u() + 0.25) * 4e-6;
+    if (std::abs(gap) < 1e-7) gap = std::copysign(1e-7, gap) + gap;
+    const Real dist = s.radius[i] + s.radius[j] + gap;
+    s.position[j] = s.position[i] - dist * dir + Vec3(ox, 0, oz);
+    const ContactCoefficients cc =
+        pair_coefficients(c, s.radius[i], s.radius[j], s.mass[i], s.mass[j]);
+    l.i[t] = i;
+    l.j[t] = j;
+    l.offset_x[t] = ox;
+    l.offset_z[t] = oz;
+    l.radius_sum[t] = cc.radius_sum;
+    l.normal[t] = cc.normal;
+    l.damping[t] = cc.damping;
+    l.rolling_lever[t] = cc.rolling_lever;
+    const Real size = std::pow(10.0, -8 + 3 * (u() + 0.5));  // 1e-8 .. 1e-5 m
+    l.xi_x[t] = size * u();
+    l.xi_y[t] = size * u();
+    l.xi_z[t] = size * u();
+    l.status[t] = ContactStatus::sticking;
+  }
+  return s;
+}
+
+bool close(Real a, Real b, Real scale) {
+  return std::abs(a - b) <= 1e-12 * scale;
+}
+
+template <class Model>
+class PairKernel : public ::testing::Test {};
+
+using Models =
+    ::testing::Types<ContactModel<true, true, true>, ContactModel<true, true, false>,
+                     ContactModel<true, false, true>, ContactModel<true, false, false>,
+                     ContactModel<false, true, true>, ContactModel<false, true, false>,
+                     ContactModel<false, false, true>, ContactModel<false, false, false>>;
+TYPED_TEST_SUITE(PairKernel, Models);
+
+TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
+  using Model = TypeParam;
+  const ContactConstants c = make_contact_constants(Material{});
+  const Real dt = 1e-7;
+  const std::size_t candidates = 403;  // 100 full groups of 4 and a tail of 3
+  const Scene scene = make_scene(c, candidates, 17);
+  const PairParticles view{scene.position.data()->data(), scene.velocity.data()->data(),
+                           scene.spin.data()->data(), scene.radius.data()};
+
+  // Reference: evaluate_contact per candidate, with the geometry written out here.
+  std::vector<Vec3> force(candidates), torque_i(candidates), torque_j(candidates), xi(candidates);
+  std::vector<ContactStatus> status(candidates);
+  std::size_t open = 0, sticking = 0, slipping = 0;
+  for (std::size_t t = 0; t < candidates; ++t) {
+    const CandidateLanes& l = scene.lanes;
+    const Index i = l.i[t], j = l.j[t];
+    const Vec3 d = scene.position[i] - scene.position[j] + Vec3(l.offset_x[t], 0, l.offset_z[t]);
+    xi[t] = Vec3(l.xi_x[t], l.xi_y[t], l.xi_z[t]);
+    if (d.norm() >= l.radius_sum[t]) {
+      force[t] = torque_i[t] = torque_j[t] = Vec3::Zero();
+      if (Model::has_friction) xi[t].setZero();
+      status[t] = ContactStatus::open;
+      ++open;
+      continue;
+    }
+    const Real overlap = l.radius_sum[t] - d.norm();
+    const ContactCoefficients cc{l.radius_sum[t], l.normal[t], l.damping[t], l.rolling_lever[t]};
+    const ContactResult r = evaluate_contact<Model>(
+        c, cc, dt, d / d.norm(), overlap, scene.velocity[i] - scene.velocity[j], scene.spin[i],
+        scene.spin[j], scene.radius[i] - overlap / 2, scene.radius[j] - overlap / 2,
+        cc.rolling_lever, xi[t]);
+    force[t] = r.force;
+    torque_i[t] = r.torque_i;
+    torque_j[t] = r.torque_j;
+    status[t] = r.status;
+    ++(r.status == ContactStatus::slipping ? slipping : sticking);
+  }
+  EXPECT_GT(open, 20u);
+  EXPECT_GT(sticking, 20u);
+  if (Model::has_friction) {
+    EXPECT_GT(slipping, 20u);
+  }
+
+  auto check = [&](const char* name,
+                   bool (*pass)(const ContactConstants&, Real, Real, const PairParticles&,
+                                CandidateLanes&, std::size_t, std::size_t)) {
+    SCOPED_TRACE(name);
+    CandidateLanes l = scene.lanes;
+    // Padding lanes start with garbage results to show that the pass overwrites them.
+    for (std::size_t t = candidates; t < l.padded_size(); ++t) l.force_x[t] = 1.0;
+    // Overlaps here are below 3 um, far under 0.5 of a radius: no fault.
+    EXPECT_FALSE(pass(c, dt, 0.5, view, l, 0, l.padded_size()));
+    for (std::size_t t = 0; t < candidates; ++t) {
+      SCOPED_TRACE(t);
+      const Real f_scale = std::max(force[t].norm(), 1e-300);
+      const Real t_scale = std::max(torque_i[t].norm() + torque_j[t].norm(), 1e-300);
+      const Real xi_scale = std::max(xi[t].norm(), 1e-300);
+      EXPECT_EQ(l.status[t], status[t]);
+      EXPECT_TRUE(close(l.force_x[t], force[t].x(), f_scale));
+      EXPECT_TRUE(close(l.force_y[t], force[t].y(), f_scale));
+      EXPECT_TRUE(close(l.force_z[t], force[t].z(), f_scale));
+      EXPECT_TRUE(close(l.torque_i_x[t], torque_i[t].x(), t_scale));
+      EXPECT_TRUE(close(l.torque_i_y[t], torque_i[t].y(), t_scale));
+      EXPECT_TRUE(close(l.torque_i_z[t], torque_i[t].z(), t_scale));
+      // Stored negated: j subtracts it.
+      EXPECT_TRUE(close(l.torque_j_x[t], -torque_j[t].x(), t_scale));
+      EXPECT_TRUE(close(l.torque_j_y[t], -torque_j[t].y(), t_scale));
+      EXPECT_TRUE(close(l.torque_j_z[t], -torque_j[t].z(), t_scale));
+      EXPECT_TRUE(close(l.xi_x[t], xi[t].x(), xi_scale));
+      EXPECT_TRUE(close(l.xi_y[t], xi[t].y(), xi_scale));
+      EXPECT_TRUE(close(l.xi_z[t], xi[t].z(), xi_scale));
+    }
+    for (std::size_t t = candidates; t < l.padded_size(); ++t) {
+      EXPECT_EQ(l.status[t], ContactStatus::open);
+      EXPECT_EQ(l.force_x[t], 0.0);
+    }
+    // A pass over a part of the list gives the same bits: results depend on nothing but the
+    // candidate (here: the second half again, starting at a lane-aligned split).
+    CandidateLanes again = scene.lanes;
+    pass(c, dt, 0.5, view, again, 200, again.padded_size());
+    for (std::size_t t = 200; t < candidates; ++t) {
+      EXPECT_EQ(again.force_x[t], l.force_x[t]);
+      EXPECT_EQ(again.torque_j_z[t], l.torque_j_z[t]);
+      EXPECT_EQ(again.xi_y[t], l.xi_y[t]);
+    }
+  };
+  check("scalar", &pair_range_scalar<Model>);
+#ifdef __AVX2__
+  check("avx2", &pair_range_avx2<Model>);
+#endif
+}
+
+TEST(PairKernelFault, FlagsAnOverlapAboveTheLimit) {
+  const ContactConstants c = make_contact_constants(Material{});
+  const Scene scene = make_scene(c, 9, 3);
+  const PairParticles view{scene.position.data()->data(), scene.velocity.data()->data(),
+                           scene.spin.data()->data(), scene.radius.data()};
+  using Model = ContactModel<true, true, true>;
+  CandidateLanes l = scene.lanes;
+  // A limit of zero: any touching candidate is a fault (the scene has touching ones).
+  EXPECT_TRUE(pair_range<Model>(c, 1e-7, 0.0, view, l, 0, l.padded_size()));
+  l = scene.lanes;
+  EXPECT_FALSE(pair_range<Model>(c, 1e-7, 0.5, view, l, 0, l.padded_size()));
+}
+
+}  // namespace
+}  // namespace gs::dem
