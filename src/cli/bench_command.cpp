@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "dem/build/random_packing.hpp"
 #include "dem/observe/observables.hpp"
+#include "dem/neighbor/spatial_order.hpp"
 #include "dem/stepper.hpp"
 #include "io/lammps_data.hpp"
 #include "io/scene_json.hpp"
@@ -95,6 +96,7 @@ struct RunOptions {
   std::int64_t warmup = 200;
   int threads = 1;
   std::string variant = "full";
+  bool cell_order = true;
 };
 
 void apply_variant(dem::Material& m, const std::string& variant) {
@@ -107,6 +109,7 @@ int run_bench(const RunOptions& o) {
   io::Scene scene = io::load_scene(o.scene);
   dem::DemState& s = scene.state;
   apply_variant(s.material, o.variant);
+  if (o.cell_order) dem::sort_beads_by_cell(s);
   dem::Stepper stepper(s, o.threads);
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
@@ -165,6 +168,8 @@ void add_bench_command(CLI::App& app) {
   run->add_option("--variant", r->variant, "Contact model variant")
       ->check(CLI::IsMember({"full", "no-rolling", "frictionless", "no-damping"}))
       ->capture_default_str();
+  run->add_flag("!--file-order", r->cell_order,
+                "Keep the scene's bead order (default: beads sorted by cell, as LIGGGHTS sorts atoms)");
   run->callback([r] { run_bench(*r); });
 
   auto scene = std::make_shared<std::string>("data/bench/packed_4100.json");

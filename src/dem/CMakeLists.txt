@@ -4,6 +4,7 @@ add_library(grainsweep_dem STATIC
   neighbor/cell_grid.cpp
   neighbor/contact_candidates.cpp
   neighbor/neighbor_list.cpp
+  neighbor/spatial_order.cpp
   observe/observables.cpp
   stepper.cpp
   walls/motion_law.cpp

@@ -35,6 +35,16 @@ void for_each_block(std::size_t n, F&& body) {
   });
 }
 
+/// Largest squared displacement of a block's beads since the Verlet list's build and since the
+/// thin list's build.
+struct DisplacementMax {
+  Real list = 0, candidates = 0;
+  void add(const Vec3& x, const Vec3& x_list, const Vec3& x_candidates) {
+    list = std::max(list, (x - x_list).squaredNorm());
+    candidates = std::max(candidates, (x - x_candidates).squaredNorm());
+  }
+};
+
 class ScopedTimer {
  public:
   ScopedTimer(bool on, double& sink) : on_(on), sink_(sink) {
@@ -116,7 +126,7 @@ void Stepper::evaluate_forces() {
           // History must not advance in an evaluation that takes no time step.
           const auto pair_history = state_.pairs.tangential_displacement;
           const WallContacts wall_history = state_.wall_contacts;
-          compute_forces<decltype(m)>(false);
+          compute_forces<decltype(m)>(false, false);
           store_pair_history();  // the statuses are kept
           state_.pairs.tangential_displacement = pair_history;
           state_.wall_contacts = wall_history;
@@ -145,22 +155,24 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
   const Real half_skin_sq = 0.25 * s.settings.skin * s.settings.skin;
   const Real half_margin_sq = 0.25 * s.settings.contact_margin() * s.settings.contact_margin();
   std::int64_t done = 0;
-  for (; done < steps; ++done) {
-    if (stop && stop->load(std::memory_order_relaxed)) break;
-    {
+  // The first half of step n+1 (kick and drift) only reads bead k's own force, so the bead pass
+  // of step n does it while bead k is in cache; `drifted` says it has. The results are the same
+  // bits as with a separate pass; only a run's first step has one.
+  bool drifted = false;
+  while (done < steps) {
+    if (!drifted && stop && stop->load(std::memory_order_relaxed)) break;
+    for (int w = 0; w < 2; ++w) advance_wall(s.walls[w], s.time, dt);
+    if (!drifted) {
       ScopedTimer timer(timing_, timers_.integrate);
-      for (int w = 0; w < 2; ++w) advance_wall(s.walls[w], s.time, dt);
       for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
-        Real max_sq = 0, max_candidate_sq = 0;
+        DisplacementMax max;
         for (std::size_t k = begin; k < end; ++k) {
           half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
                               p.torque[k], p.inv_mass[k], p.inv_inertia[k], dt);
-          max_sq = std::max(max_sq, (p.position[k] - s.position_at_build[k]).squaredNorm());
-          max_candidate_sq = std::max(max_candidate_sq,
-                                      (p.position[k] - position_at_candidates_[k]).squaredNorm());
+          max.add(p.position[k], s.position_at_build[k], position_at_candidates_[k]);
         }
-        block_max_displacement_sq_[b] = max_sq;
-        block_max_candidate_displacement_sq_[b] = max_candidate_sq;
+        block_max_displacement_sq_[b] = max.list;
+        block_max_candidate_displacement_sq_[b] = max.candidates;
       });
     }
     const Real max_sq =
@@ -177,17 +189,22 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
       store_pair_history();
       rebuild_candidates();
     }
-    compute_forces<Model>(true);
+    // A stop request seen here ends the run after this step; one seen later waits a step.
+    const bool drift_next =
+        done + 1 < steps && !(stop && stop->load(std::memory_order_relaxed));
+    compute_forces<Model>(true, drift_next);
     for (int w = 0; w < 2; ++w) update_servo(s.walls[w], w, s.box, dt);
     s.time += dt;
     ++s.step;
+    ++done;
+    drifted = drift_next;
   }
   store_pair_history();
   return done;
 }
 
 template <class Model>
-void Stepper::compute_forces(bool second_half_kick) {
+void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   DemState& s = state_;
   Particles& p = s.particles;
   ContactCandidates& cand = candidates_;
@@ -212,12 +229,15 @@ void Stepper::compute_forces(bool second_half_kick) {
     });
   }
 
+  // A fault of the pair pass is reported on the state it was found in: no drift.
+  if (fault_.load(std::memory_order_relaxed)) drift_next = false;
   ScopedTimer timer(timing_, timers_.bead_pass);
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
   for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
+    DisplacementMax max;
     for (std::size_t k = begin; k < end; ++k) {
       const CandidateLanes& l = cand.lanes;
       Vec3 f = Vec3::Zero(), t = Vec3::Zero();
@@ -232,6 +252,7 @@ void Stepper::compute_forces(bool second_half_kick) {
         t -= Vec3(l.torque_j_x[entry], l.torque_j_y[entry], l.torque_j_z[entry]);
       }
       const Real r = p.radius[k];
+      bool wall_fault = false;
       for (int side = 0; side < 2; ++side) {
         const Real n_y = inward_normal_y(side);
         const Real overlap = r - n_y * (p.position[k].y() - s.walls[side].y);
@@ -247,7 +268,7 @@ void Stepper::compute_forces(bool second_half_kick) {
           wall_force[side] -= res.force;
           ++wall_contacts[side];
           s.wall_contacts.status[side][k] = res.status;
-          if (overlap > overlap_limit * r) fault_.store(true, std::memory_order_relaxed);
+          if (overlap > overlap_limit * r) wall_fault = true;
         } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
           // Most beads are away from the walls: write only on the transition to open (an open
           // contact's history is already zero).
@@ -266,8 +287,18 @@ void Stepper::compute_forces(bool second_half_kick) {
       // would need magnitudes near 1e308, far outside any physical state).
       const bool finite =
           std::isfinite(p.position[k].sum() + p.velocity[k].sum() + p.angular_velocity[k].sum());
-      if (!finite || y < s.walls[0].y || y > s.walls[1].y)
-        fault_.store(true, std::memory_order_relaxed);
+      const bool bead_fault = wall_fault || !finite || y < s.walls[0].y || y > s.walls[1].y;
+      if (bead_fault) fault_.store(true, std::memory_order_relaxed);
+      // A faulty bead keeps the state its fault was found in, for the error report.
+      if (drift_next && !bead_fault) {
+        half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], f, t,
+                            p.inv_mass[k], p.inv_inertia[k], dt);
+        max.add(p.position[k], s.position_at_build[k], position_at_candidates_[k]);
+      }
+    }
+    if (drift_next) {
+      block_max_displacement_sq_[b] = max.list;
+      block_max_candidate_displacement_sq_[b] = max.candidates;
     }
     for (int side = 0; side < 2; ++side) {
       block_wall_force_[side][b] = wall_force[side];

@@ -46,7 +46,8 @@ class Stepper {
   template <class Model>
   std::int64_t run_model(std::int64_t steps, const std::atomic<bool>* stop);
   template <class Model>
-  void compute_forces(bool second_half_kick);
+  /// drift_next: also do the first half (kick and drift) of the next step, see run_model.
+  void compute_forces(bool second_half_kick, bool drift_next);
   void prepare();
   void rebuild_candidates();
   /// Copies the candidates' working history and status back to state_.pairs (see contacts.hpp).
