@@ -8,8 +8,8 @@
 
 #include "core/error.hpp"
 #include "dem/build/random_packing.hpp"
-#include "dem/observe/observables.hpp"
 #include "dem/neighbor/spatial_order.hpp"
+#include "dem/observe/observables.hpp"
 #include "dem/stepper.hpp"
 #include "io/lammps_data.hpp"
 #include "io/scene_json.hpp"
@@ -168,8 +168,9 @@ void add_bench_command(CLI::App& app) {
   run->add_option("--variant", r->variant, "Contact model variant")
       ->check(CLI::IsMember({"full", "no-rolling", "frictionless", "no-damping"}))
       ->capture_default_str();
-  run->add_flag("!--file-order", r->cell_order,
-                "Keep the scene's bead order (default: beads sorted by cell, as LIGGGHTS sorts atoms)");
+  run->add_flag(
+      "!--file-order", r->cell_order,
+      "Keep the scene's bead order (default: beads sorted by cell, as LIGGGHTS sorts atoms)");
   run->callback([r] { run_bench(*r); });
 
   auto scene = std::make_shared<std::string>("data/bench/packed_4100.json");

@@ -35,11 +35,24 @@ void for_each_block(std::size_t n, F&& body) {
   });
 }
 
+/// A bead touching a wall (a minority of beads): kept out of line so that the bead pass around
+/// it stays small enough for the compiler to inline everything else. The wall is a plane of the
+/// bead material with inward normal (0, n_y, 0); lever arms R - delta/2.
+template <class Model>
+[[gnu::noinline]] ContactResult wall_contact(const ContactConstants& c,
+                                             const ContactCoefficients& cc, Real dt, Real n_y,
+                                             Real overlap, Real radius, const Vec3& v_rel,
+                                             const Vec3& omega, Vec3& xi) {
+  const Real lever = radius - 0.5 * overlap;
+  return evaluate_contact<Model>(c, cc, dt, Vec3(0, n_y, 0), overlap, v_rel, omega, Vec3::Zero(),
+                                 lever, 0.0, lever, xi);
+}
+
 /// Largest squared displacement of a block's beads since the Verlet list's build and since the
 /// thin list's build.
 struct DisplacementMax {
   Real list = 0, candidates = 0;
-  void add(const Vec3& x, const Vec3& x_list, const Vec3& x_candidates) {
+  [[gnu::always_inline]] void add(const Vec3& x, const Vec3& x_list, const Vec3& x_candidates) {
     list = std::max(list, (x - x_list).squaredNorm());
     candidates = std::max(candidates, (x - x_candidates).squaredNorm());
   }
@@ -190,8 +203,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
       rebuild_candidates();
     }
     // A stop request seen here ends the run after this step; one seen later waits a step.
-    const bool drift_next =
-        done + 1 < steps && !(stop && stop->load(std::memory_order_relaxed));
+    const bool drift_next = done + 1 < steps && !(stop && stop->load(std::memory_order_relaxed));
     compute_forces<Model>(true, drift_next);
     for (int w = 0; w < 2; ++w) update_servo(s.walls[w], w, s.box, dt);
     s.time += dt;
@@ -247,9 +259,9 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
       }
       // j sides by subtraction: an open candidate's stored +0 changes no bit.
       for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
-        const Index entry = cand.as_j[e];
-        f -= Vec3(l.force_x[entry], l.force_y[entry], l.force_z[entry]);
-        t -= Vec3(l.torque_j_x[entry], l.torque_j_y[entry], l.torque_j_z[entry]);
+        const JSideResult& js = l.j_side[e];
+        f -= Vec3(js.force[0], js.force[1], js.force[2]);
+        t -= Vec3(js.torque[0], js.torque[1], js.torque[2]);
       }
       const Real r = p.radius[k];
       bool wall_fault = false;
@@ -258,11 +270,9 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
         const Real overlap = r - n_y * (p.position[k].y() - s.walls[side].y);
         Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
         if (overlap > 0) {
-          const Real lever = r - 0.5 * overlap;
           const ContactResult res =
-              evaluate_contact<Model>(c, wall_coefficients_[k], dt, Vec3(0, n_y, 0), overlap,
-                                      p.velocity[k] - wall_velocity[side], p.angular_velocity[k],
-                                      Vec3::Zero(), lever, 0.0, lever, xi);
+              wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap, r,
+                                  p.velocity[k] - wall_velocity[side], p.angular_velocity[k], xi);
           f += res.force;
           t += res.torque_i;
           wall_force[side] -= res.force;

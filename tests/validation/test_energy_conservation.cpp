@@ -3,7 +3,8 @@
 // walls, periodic in x and z (30 beads compressed to 100 kPa by a damped servo run first).
 //
 // Frictionless: velocity Verlet is symplectic for the conservative Hertz force, so the total
-// energy (dem::energy: kinetic, rotational, Hertz) stays within a bound that scales as dt^2.
+// energy (dem::energy: kinetic, rotational, Hertz) stays within a bound that scales as dt^2;
+// checked at dt, dt/2 and dt/4.
 //
 // Sticking friction (mu = 1e3): the Mindlin spring F_t = -k_t(delta) xi of the reference model
 // is not the gradient of its energy 1/2 k_t |xi|^2, because k_t varies with the overlap, and the
@@ -35,6 +36,7 @@ constexpr double kKickSpeed = 0.05;  // random bead speeds added after the compr
 
 struct EnergyRecord {
   double max_deviation;  ///< max |E(t) - E(0)| / E(0) over the samples
+  double rms_deviation;  ///< root mean square of (E(t) - E(0)) / E(0) over the samples
   double final_drift;    ///< (E(end) - E(0)) / E(0)
   double e0;             ///< [J]
 };
@@ -81,14 +83,19 @@ class EnergyConservation : public ::testing::Test {
   /// Runs the frictionless packing at time step dt for `steps` steps.
   static EnergyRecord run_frictionless(double dt, std::int64_t steps) {
     dem::DemState s = conservative_packing(dt, 0.0, kKickSpeed);
-    EnergyRecord rec{0, 0, dem::energy(s).total()};
+    EnergyRecord rec{0, 0, 0, dem::energy(s).total()};
     dem::Stepper stepper(s, 1);
+    double sum_sq = 0;
+    std::int64_t samples = 0;
     for (std::int64_t done = 0; done < steps; done += kSampleEvery) {
       stepper.run(kSampleEvery);
       const double dev = (dem::energy(s).total() - rec.e0) / rec.e0;
       rec.max_deviation = std::max(rec.max_deviation, std::abs(dev));
       rec.final_drift = dev;
+      sum_sq += dev * dev;
+      ++samples;
     }
+    rec.rms_deviation = std::sqrt(sum_sq / double(samples));
     return rec;
   }
 
@@ -100,18 +107,31 @@ std::unique_ptr<dem::DemState> EnergyConservation::packing_;
 TEST_F(EnergyConservation, FrictionlessEnergyStaysBoundedAndConvergesAsDtSquared) {
   const EnergyRecord full = run_frictionless(kDt, kSteps);
   const EnergyRecord half = run_frictionless(0.5 * kDt, 2 * kSteps);
+  const EnergyRecord quarter = run_frictionless(0.25 * kDt, 4 * kSteps);
+  report("energy_frictionless_rms_rel_deviation_dt_quarter", quarter.rms_deviation);
+  report("energy_frictionless_max_rel_deviation_dt_quarter", quarter.max_deviation);
   report("energy_frictionless_E0_J", full.e0);
   report("energy_frictionless_max_rel_deviation_dt", full.max_deviation);
   report("energy_frictionless_final_rel_drift_dt", full.final_drift);
   report("energy_frictionless_max_rel_deviation_dt_half", half.max_deviation);
   report("energy_frictionless_final_rel_drift_dt_half", half.final_drift);
+  report("energy_frictionless_rms_rel_deviation_dt", full.rms_deviation);
+  report("energy_frictionless_rms_rel_deviation_dt_half", half.rms_deviation);
   report("energy_frictionless_deviation_ratio_dt_over_dt_half",
          full.max_deviation / half.max_deviation);
-  // Bounds: about three times the measured 1.0e-3 and 3.0e-4 (sampled every 1000 steps).
+  report("energy_frictionless_rms_ratio_dt_over_dt_half", full.rms_deviation / half.rms_deviation);
+  report("energy_frictionless_rms_ratio_dt_over_dt_quarter",
+         full.rms_deviation / quarter.rms_deviation);
+  // Bounds: about twice the largest measured (1.3e-3, 6.8e-4, 7.5e-5; sampled every 1000 steps).
   EXPECT_LT(full.max_deviation, 3e-3);
-  EXPECT_LT(half.max_deviation, 1e-3);
-  // Second order: halving dt divides the error by about 4 (measured 3.4).
-  EXPECT_GT(full.max_deviation / half.max_deviation, 2.0);
+  EXPECT_LT(half.max_deviation, 1.5e-3);
+  EXPECT_LT(quarter.max_deviation, 3e-4);
+  // Convergence over a factor 4 in dt: second order divides the error by 16, first order by 4.
+  // A single halving is not a reliable test here: trajectories of this chaotic packing at
+  // different dt separate within a few thousand steps, and the deviation is dominated by the few
+  // hardest collisions of each run, so the dt / (dt/2) ratio was measured anywhere from 1.6 to 3.4
+  // on packings differing by rounding only, while dt / (dt/4) was 22 (RMS) on the same runs.
+  EXPECT_GT(full.rms_deviation / quarter.rms_deviation, 8.0);
 }
 
 /// Spring stiffness and history of every touching contact, indexed i n + j for pairs and

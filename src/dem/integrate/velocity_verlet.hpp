@@ -9,17 +9,26 @@
 
 namespace gs::dem {
 
-inline void half_kick_and_drift(Vec3& x, Vec3& v, Vec3& w, const Vec3& f, const Vec3& t,
-                                Real inv_mass, Real inv_inertia, Real dt) {
-  v += (0.5 * dt * inv_mass) * f;
-  x += dt * v;
-  w += (0.5 * dt * inv_inertia) * t;
+// Written per component: these run inside the bead pass, where GCC's inliner budget is spent
+// and would otherwise leave Eigen's tiny assignment loops as calls.
+[[gnu::always_inline]] inline void half_kick_and_drift(Vec3& x, Vec3& v, Vec3& w, const Vec3& f,
+                                                       const Vec3& t, Real inv_mass,
+                                                       Real inv_inertia, Real dt) {
+  const Real kick_v = 0.5 * dt * inv_mass, kick_w = 0.5 * dt * inv_inertia;
+  for (int a = 0; a < 3; ++a) {
+    v[a] += kick_v * f[a];
+    x[a] += dt * v[a];
+    w[a] += kick_w * t[a];
+  }
 }
 
-inline void half_kick(Vec3& v, Vec3& w, const Vec3& f, const Vec3& t, Real inv_mass,
-                      Real inv_inertia, Real dt) {
-  v += (0.5 * dt * inv_mass) * f;
-  w += (0.5 * dt * inv_inertia) * t;
+[[gnu::always_inline]] inline void half_kick(Vec3& v, Vec3& w, const Vec3& f, const Vec3& t,
+                                             Real inv_mass, Real inv_inertia, Real dt) {
+  const Real kick_v = 0.5 * dt * inv_mass, kick_w = 0.5 * dt * inv_inertia;
+  for (int a = 0; a < 3; ++a) {
+    v[a] += kick_v * f[a];
+    w[a] += kick_w * t[a];
+  }
 }
 
 }  // namespace gs::dem

@@ -48,8 +48,9 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
   for (auto* v : {&l.i, &l.j}) v->assign(padded, 0);
   for (auto* v : {&l.offset_x, &l.offset_z, &l.radius_sum, &l.normal, &l.damping, &l.rolling_lever,
                   &l.xi_x, &l.xi_y, &l.xi_z, &l.force_x, &l.force_y, &l.force_z, &l.torque_i_x,
-                  &l.torque_i_y, &l.torque_i_z, &l.torque_j_x, &l.torque_j_y, &l.torque_j_z})
+                  &l.torque_i_y, &l.torque_i_z})
     v->assign(padded, 0.0);
+  l.j_side.assign(padded, JSideResult{});
   l.status.assign(padded, ContactStatus::open);
   tbb::parallel_for(std::size_t(0), m, [&](std::size_t t) {
     const Index k = out.pair[t];
@@ -79,6 +80,9 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
   out.as_j.resize(m);
   std::vector<Index> fill(out.as_j_start.begin(), out.as_j_start.end() - 1);
   for (std::size_t t = 0; t < m; ++t) out.as_j[fill[out.j[t]]++] = Index(t);
+  l.j_slot.resize(padded);
+  for (std::size_t e = 0; e < m; ++e) l.j_slot[out.as_j[e]] = Index(e);
+  for (std::size_t t = m; t < padded; ++t) l.j_slot[t] = Index(t);
 }
 
 }  // namespace gs::dem

@@ -69,7 +69,7 @@ bool pair_range_scalar(const ContactConstants& c, Real dt, Real overlap_limit,
       l.status[t] = ContactStatus::open;
       l.force_x[t] = l.force_y[t] = l.force_z[t] = 0;
       l.torque_i_x[t] = l.torque_i_y[t] = l.torque_i_z[t] = 0;
-      l.torque_j_x[t] = l.torque_j_y[t] = l.torque_j_z[t] = 0;
+      l.j_side[l.j_slot[t]] = JSideResult{};
       continue;
     }
     const Real dist = std::sqrt(dist_sq);
@@ -94,9 +94,11 @@ bool pair_range_scalar(const ContactConstants& c, Real dt, Real overlap_limit,
     l.torque_i_x[t] = r.torque_i.x();
     l.torque_i_y[t] = r.torque_i.y();
     l.torque_i_z[t] = r.torque_i.z();
-    l.torque_j_x[t] = -r.torque_j.x();
-    l.torque_j_y[t] = -r.torque_j.y();
-    l.torque_j_z[t] = -r.torque_j.z();
+    JSideResult& js = l.j_side[l.j_slot[t]];
+    for (int a = 0; a < 3; ++a) {
+      js.force[a] = r.force[a];
+      js.torque[a] = -r.torque_j[a];
+    }
     if (overlap > overlap_limit * std::min(r_i, r_j)) fault = true;
   }
   return fault;
@@ -167,6 +169,28 @@ inline V negate(V a) {
   return _mm256_xor_pd(a, set1(-0.0));
 }
 
+/// The JSideResult records of four candidates from the lanes of (force, torque), to
+/// records[slot[0..3]]: two 4x4 transposes, so that each record is written as two aligned
+/// 32-byte halves of its own cache line.
+inline void store_j_side(JSideResult* records, const Index* slot, const V3& force,
+                         const V3& torque) {
+  const V zero = _mm256_setzero_pd();
+  const V a0 = _mm256_unpacklo_pd(force.x, force.y), a1 = _mm256_unpackhi_pd(force.x, force.y);
+  const V a2 = _mm256_unpacklo_pd(force.z, torque.x), a3 = _mm256_unpackhi_pd(force.z, torque.x);
+  const V b0 = _mm256_unpacklo_pd(torque.y, torque.z), b1 = _mm256_unpackhi_pd(torque.y, torque.z);
+  const V first[4] = {_mm256_permute2f128_pd(a0, a2, 0x20), _mm256_permute2f128_pd(a1, a3, 0x20),
+                      _mm256_permute2f128_pd(a0, a2, 0x31), _mm256_permute2f128_pd(a1, a3, 0x31)};
+  const V second[4] = {
+      _mm256_permute2f128_pd(b0, zero, 0x20), _mm256_permute2f128_pd(b1, zero, 0x20),
+      _mm256_permute2f128_pd(b0, zero, 0x31), _mm256_permute2f128_pd(b1, zero, 0x31)};
+  for (int lane = 0; lane < 4; ++lane) {
+    // The record as eight doubles: force[0..2], torque[0] | torque[1..2], unused.
+    Real* record = reinterpret_cast<Real*>(records + slot[lane]);
+    _mm256_store_pd(record, first[lane]);
+    _mm256_store_pd(record + 4, second[lane]);
+  }
+}
+
 }  // namespace simd_detail
 
 /// Candidates [begin, end) four at a time; begin and end are multiples of CandidateLanes::kLanes
@@ -205,9 +229,9 @@ bool pair_range_avx2(const ContactConstants& c, Real dt, Real overlap_limit, con
         _mm256_storeu_pd(l.xi_z.data() + t, zero);
       }
       for (Real* out : {l.force_x.data(), l.force_y.data(), l.force_z.data(), l.torque_i_x.data(),
-                        l.torque_i_y.data(), l.torque_i_z.data(), l.torque_j_x.data(),
-                        l.torque_j_y.data(), l.torque_j_z.data()})
+                        l.torque_i_y.data(), l.torque_i_z.data()})
         _mm256_storeu_pd(out + t, zero);
+      store_j_side(l.j_side.data(), l.j_slot.data() + t, {zero, zero, zero}, {zero, zero, zero});
       for (std::size_t lane = 0; lane < CandidateLanes::kLanes; ++lane)
         l.status[t + lane] = ContactStatus::open;
       continue;
@@ -294,9 +318,10 @@ bool pair_range_avx2(const ContactConstants& c, Real dt, Real overlap_limit, con
     _mm256_storeu_pd(l.torque_i_x.data() + t, keep(touching, torque_i.x));
     _mm256_storeu_pd(l.torque_i_y.data() + t, keep(touching, torque_i.y));
     _mm256_storeu_pd(l.torque_i_z.data() + t, keep(touching, torque_i.z));
-    _mm256_storeu_pd(l.torque_j_x.data() + t, keep(touching, negate(torque_j.x)));
-    _mm256_storeu_pd(l.torque_j_y.data() + t, keep(touching, negate(torque_j.y)));
-    _mm256_storeu_pd(l.torque_j_z.data() + t, keep(touching, negate(torque_j.z)));
+    store_j_side(l.j_side.data(), l.j_slot.data() + t,
+                 {keep(touching, force.x), keep(touching, force.y), keep(touching, force.z)},
+                 {keep(touching, negate(torque_j.x)), keep(touching, negate(torque_j.y)),
+                  keep(touching, negate(torque_j.z))});
     for (std::size_t lane = 0; lane < CandidateLanes::kLanes; ++lane) {
       const int bit = 1 << lane;
       l.status[t + lane] = !(touching_bits & bit)  ? ContactStatus::open

@@ -47,6 +47,15 @@ struct ContactCoefficients {
 /// vectorised pair pass (dem/simd/pair_kernel.hpp). Every array has padded_size() entries, a
 /// multiple of kLanes; the padding entries are the inert candidate i = j = 0, radius_sum = 0,
 /// which never touches.
+/// What bead j of a candidate receives, one cache line per candidate: the bead pass reads these
+/// in j's order, i.e. scattered over the list, so one line per read instead of one per component
+/// matters. Both are stored so that j subtracts them (an open candidate's +0 changes no bit).
+struct alignas(64) JSideResult {
+  Real force[3];   ///< force on i [N]
+  Real torque[3];  ///< torque on j, negated [N m]
+  Real unused[2];
+};
+
 struct CandidateLanes {
   static constexpr std::size_t kLanes = 4;  ///< doubles per AVX2 register
 
@@ -58,11 +67,15 @@ struct CandidateLanes {
   /// stays the state of record between runs.
   std::vector<Real> xi_x, xi_y, xi_z;
   std::vector<ContactStatus> status;
-  // Per-step results: force on i (j receives its negative), torque on i, and the torque on j
-  // negated (j subtracts it, so an open candidate's +0 changes no bit of j's sum).
+  // Per-step results: force on i (j receives its negative) and torque on i, read in list order
+  // by the bead pass; what j receives is in j_side, read in j's order.
   std::vector<Real> force_x, force_y, force_z;           ///< [N]
   std::vector<Real> torque_i_x, torque_i_y, torque_i_z;  ///< [N m]
-  std::vector<Real> torque_j_x, torque_j_y, torque_j_z;  ///< [N m], negated
+  /// In j's order (ContactCandidates::as_j), so that the bead pass reads them contiguously: the
+  /// pair pass writes candidate t's record at j_slot[t], a whole cache line that no other
+  /// candidate shares. Padding candidates own the records past the real ones.
+  std::vector<JSideResult> j_side;
+  std::vector<Index> j_slot;
 
   std::size_t padded_size() const { return i.size(); }
 };

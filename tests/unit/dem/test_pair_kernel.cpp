@@ -46,8 +46,13 @@ Scene make_scene(const ContactConstants& c, std::size_t candidates, std::uint64_
   for (auto* v : {&l.i, &l.j}) v->assign(padded, 0);
   for (auto* v : {&l.offset_x, &l.offset_z, &l.radius_sum, &l.normal, &l.damping, &l.rolling_lever,
                   &l.xi_x, &l.xi_y, &l.xi_z, &l.force_x, &l.force_y, &l.force_z, &l.torque_i_x,
-                  &l.torque_i_y, &l.torque_i_z, &l.torque_j_x, &l.torque_j_y, &l.torque_j_z})
+                  &l.torque_i_y, &l.torque_i_z})
     v->assign(padded, 0.0);
+  l.j_side.assign(padded, JSideResult{});
+  // Records in reverse candidate order (the stepper uses j's order): the pass must scatter.
+  l.j_slot.resize(padded);
+  for (std::size_t t = 0; t < padded; ++t)
+    l.j_slot[t] = Index(t < candidates ? candidates - 1 - t : t);
   l.status.assign(padded, ContactStatus::open);
   for (std::size_t t = 0; t < candidates; ++t) {
     const Index i = Index(2 * t), j = Index(2 * t + 1);
@@ -143,7 +148,8 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
     SCOPED_TRACE(name);
     CandidateLanes l = scene.lanes;
     // Padding lanes start with garbage results to show that the pass overwrites them.
-    for (std::size_t t = candidates; t < l.padded_size(); ++t) l.force_x[t] = 1.0;
+    for (std::size_t t = candidates; t < l.padded_size(); ++t)
+      l.force_x[t] = l.j_side[l.j_slot[t]].force[0] = l.j_side[l.j_slot[t]].torque[2] = 1.0;
     // Overlaps here are below 3 um, far under 0.5 of a radius: no fault.
     EXPECT_FALSE(pass(c, dt, 0.5, view, l, 0, l.padded_size()));
     for (std::size_t t = 0; t < candidates; ++t) {
@@ -159,9 +165,12 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
       EXPECT_TRUE(close(l.torque_i_y[t], torque_i[t].y(), t_scale));
       EXPECT_TRUE(close(l.torque_i_z[t], torque_i[t].z(), t_scale));
       // Stored negated: j subtracts it.
-      EXPECT_TRUE(close(l.torque_j_x[t], -torque_j[t].x(), t_scale));
-      EXPECT_TRUE(close(l.torque_j_y[t], -torque_j[t].y(), t_scale));
-      EXPECT_TRUE(close(l.torque_j_z[t], -torque_j[t].z(), t_scale));
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_TRUE(close(l.j_side[l.j_slot[t]].torque[a], -torque_j[t][a], t_scale));
+        EXPECT_EQ(l.j_side[l.j_slot[t]].force[a], a == 0   ? l.force_x[t]
+                                                  : a == 1 ? l.force_y[t]
+                                                           : l.force_z[t]);
+      }
       EXPECT_TRUE(close(l.xi_x[t], xi[t].x(), xi_scale));
       EXPECT_TRUE(close(l.xi_y[t], xi[t].y(), xi_scale));
       EXPECT_TRUE(close(l.xi_z[t], xi[t].z(), xi_scale));
@@ -169,6 +178,8 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
     for (std::size_t t = candidates; t < l.padded_size(); ++t) {
       EXPECT_EQ(l.status[t], ContactStatus::open);
       EXPECT_EQ(l.force_x[t], 0.0);
+      for (int a = 0; a < 3; ++a) EXPECT_EQ(l.j_side[l.j_slot[t]].force[a], 0.0);
+      for (int a = 0; a < 3; ++a) EXPECT_EQ(l.j_side[l.j_slot[t]].torque[a], 0.0);
     }
     // A pass over a part of the list gives the same bits: results depend on nothing but the
     // candidate (here: the second half again, starting at a lane-aligned split).
@@ -176,7 +187,7 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
     pass(c, dt, 0.5, view, again, 200, again.padded_size());
     for (std::size_t t = 200; t < candidates; ++t) {
       EXPECT_EQ(again.force_x[t], l.force_x[t]);
-      EXPECT_EQ(again.torque_j_z[t], l.torque_j_z[t]);
+      EXPECT_EQ(again.j_side[l.j_slot[t]].torque[2], l.j_side[l.j_slot[t]].torque[2]);
       EXPECT_EQ(again.xi_y[t], l.xi_y[t]);
     }
   };
