@@ -48,13 +48,18 @@ template <class Model>
                                  lever, 0.0, lever, xi);
 }
 
-/// Largest squared displacement of a block's beads since the Verlet list's build and since the
-/// thin list's build.
+/// Largest squared displacement of a block's beads since the thin list's build, measured from a
+/// single-precision copy of the positions then (12 bytes a bead to stream instead of 48 for two
+/// double references; the rounding is accounted for in Stepper::rebuild_candidates).
 struct DisplacementMax {
-  Real list = 0, candidates = 0;
-  [[gnu::always_inline]] void add(const Vec3& x, const Vec3& x_list, const Vec3& x_candidates) {
-    list = std::max(list, (x - x_list).squaredNorm());
-    candidates = std::max(candidates, (x - x_candidates).squaredNorm());
+  Real candidates = 0;
+  [[gnu::always_inline]] void add(const Vec3& x, const Vec3f& x_candidates) {
+    Real sq = 0;
+    for (int a = 0; a < 3; ++a) {
+      const Real d = x[a] - Real(x_candidates[a]);
+      sq += d * d;
+    }
+    candidates = std::max(candidates, sq);
   }
 };
 
@@ -94,7 +99,6 @@ void Stepper::prepare() {
     block_wall_force_[w].assign(blocks, Vec3::Zero());
     block_wall_contacts_[w].assign(blocks, 0);
   }
-  block_max_displacement_sq_.assign(blocks, 0);
   block_max_candidate_displacement_sq_.assign(blocks, 0);
   // The material may have changed since the last call: all derived constants are recomputed.
   constants_ = make_contact_constants(s.material);
@@ -111,12 +115,36 @@ void Stepper::prepare() {
     for (auto& h : s.wall_contacts.tangential_displacement)
       std::fill(h.begin(), h.end(), Vec3::Zero());
   }
+  refresh_pair_beads();
   rebuild_candidates();
+}
+
+void Stepper::refresh_pair_beads() {
+  const Particles& p = state_.particles;
+  pair_beads_.resize(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k)
+    pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k],
+                   p.radius[k]);
 }
 
 void Stepper::rebuild_candidates() {
   build_contact_candidates(state_, constants_, candidates_);
-  position_at_candidates_ = state_.particles.position;
+  // Bounds for the per-step checks, which measure |x - x_c| from x_c rounded to float: with
+  // rounding error e = max |x_c - float(x_c)| and L = max |x_c - x_list| (x_list: positions at
+  // the Verlet list's build), every bead has moved at most |x - float(x_c)| + e since this build
+  // and at most that + L since the list's, by the triangle inequality.
+  const Particles& p = state_.particles;
+  position_at_candidates_.resize(p.size());
+  Real rounding_sq = 0, list_offset_sq = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    position_at_candidates_[k] = p.position[k].cast<float>();
+    rounding_sq = std::max(rounding_sq,
+                           (p.position[k] - position_at_candidates_[k].cast<Real>()).squaredNorm());
+    list_offset_sq =
+        std::max(list_offset_sq, (p.position[k] - state_.position_at_build[k]).squaredNorm());
+  }
+  candidate_rounding_ = std::sqrt(rounding_sq);
+  candidate_list_offset_ = std::sqrt(list_offset_sq);
   ++timers_.candidate_rebuilds;
 }
 
@@ -165,8 +193,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
   Particles& p = s.particles;
   const std::size_t n = p.size();
   const Real dt = s.settings.dt;
-  const Real half_skin_sq = 0.25 * s.settings.skin * s.settings.skin;
-  const Real half_margin_sq = 0.25 * s.settings.contact_margin() * s.settings.contact_margin();
+  const Real half_skin = 0.5 * s.settings.skin, half_margin = 0.5 * s.settings.contact_margin();
   std::int64_t done = 0;
   // The first half of step n+1 (kick and drift) only reads bead k's own force, so the bead pass
   // of step n does it while bead k is in cache; `drifted` says it has. The results are the same
@@ -182,22 +209,23 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
         for (std::size_t k = begin; k < end; ++k) {
           half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
                               p.torque[k], p.inv_mass[k], p.inv_inertia[k], dt);
-          max.add(p.position[k], s.position_at_build[k], position_at_candidates_[k]);
+          pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k],
+                         p.radius[k]);
+          max.add(p.position[k], position_at_candidates_[k]);
         }
-        block_max_displacement_sq_[b] = max.list;
         block_max_candidate_displacement_sq_[b] = max.candidates;
       });
     }
-    const Real max_sq =
-        *std::max_element(block_max_displacement_sq_.begin(), block_max_displacement_sq_.end());
-    const Real max_candidate_sq = *std::max_element(block_max_candidate_displacement_sq_.begin(),
-                                                    block_max_candidate_displacement_sq_.end());
-    if (max_sq > half_skin_sq) {
+    const Real moved = std::sqrt(*std::max_element(block_max_candidate_displacement_sq_.begin(),
+                                                   block_max_candidate_displacement_sq_.end())) +
+                       candidate_rounding_;
+    if (moved + candidate_list_offset_ > half_skin) {
       ScopedTimer timer(timing_, timers_.neighbor);
       store_pair_history();
-      build_neighbor_list(s);
+      build_neighbor_list(s);  // wraps x and z into the box: the records follow
+      refresh_pair_beads();
       rebuild_candidates();
-    } else if (max_candidate_sq > half_margin_sq) {
+    } else if (moved > half_margin) {
       ScopedTimer timer(timing_, timers_.neighbor);
       store_pair_history();
       rebuild_candidates();
@@ -230,8 +258,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   {
     ScopedTimer timer(timing_, timers_.pair_forces);
     CandidateLanes& lanes = cand.lanes;
-    const PairParticles view{p.position.data()->data(), p.velocity.data()->data(),
-                             p.angular_velocity.data()->data(), p.radius.data()};
+    const PairParticles view{pair_beads_.data()};
     const std::size_t chunks = (lanes.padded_size() + kPairGrain - 1) / kPairGrain;
     tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
       const std::size_t begin = chunk * kPairGrain;
@@ -303,13 +330,11 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
       if (drift_next && !bead_fault) {
         half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], f, t,
                             p.inv_mass[k], p.inv_inertia[k], dt);
-        max.add(p.position[k], s.position_at_build[k], position_at_candidates_[k]);
+        pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k], r);
+        max.add(p.position[k], position_at_candidates_[k]);
       }
     }
-    if (drift_next) {
-      block_max_displacement_sq_[b] = max.list;
-      block_max_candidate_displacement_sq_[b] = max.candidates;
-    }
+    if (drift_next) block_max_candidate_displacement_sq_[b] = max.candidates;
     for (int side = 0; side < 2; ++side) {
       block_wall_force_[side][b] = wall_force[side];
       block_wall_contacts_[side][b] = wall_contacts[side];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dem/material.hpp"
+#include "dem/simd/pair_kernel.hpp"
 #include "dem/state/dem_state.hpp"
 
 namespace gs::dem {
@@ -50,6 +51,7 @@ class Stepper {
   void compute_forces(bool second_half_kick, bool drift_next);
   void prepare();
   void rebuild_candidates();
+  void refresh_pair_beads();  // pair_beads_ from the state
   /// Copies the candidates' working history and status back to state_.pairs (see contacts.hpp).
   void store_pair_history();
   void raise_numerical_error() const;
@@ -60,13 +62,15 @@ class Stepper {
   bool timing_ = false;
   StepperTimers timers_;
   ContactConstants constants_;
-  ContactCandidates candidates_;              // derived from state_.pairs, see contacts.hpp
-  std::vector<Vec3> position_at_candidates_;  // positions when candidates_ was built
+  ContactCandidates candidates_;               // derived from state_.pairs, see contacts.hpp
+  std::vector<PairBead> pair_beads_;           // what the pair pass reads (pair_kernel.hpp)
+  std::vector<Vec3f> position_at_candidates_;  // positions when candidates_ was built, rounded
+  Real candidate_rounding_ = 0;                // max |x - float(x)| over those positions [m]
+  Real candidate_list_offset_ = 0;  // max distance from them to state_.position_at_build [m]
   std::vector<ContactCoefficients> wall_coefficients_;  // per bead
   // Per-block partial results, reduced in block order (deterministic for any thread count).
   std::vector<Vec3> block_wall_force_[2];
   std::vector<Index> block_wall_contacts_[2];
-  std::vector<Real> block_max_displacement_sq_;
   std::vector<Real> block_max_candidate_displacement_sq_;
   std::atomic<bool> fault_{false};
 };

@@ -5,7 +5,7 @@
 //  * pair_range_scalar: one candidate at a time through evaluate_contact (contact_model.hpp);
 //    the reference, and the fallback where AVX2 is not available.
 //  * pair_range_avx2: four candidates per step in AVX2 registers (CandidateLanes is the
-//    structure-of-arrays layout it streams), particle data fetched by gathers.
+//    structure-of-arrays layout it streams), bead records (PairBead) loaded and transposed.
 //
 // Per candidate t of pair (i, j) both evaluate, with d = x_i - x_j + image offset,
 //   touching iff not (|d|^2 >= (r_i + r_j)^2);  otherwise every result is +0, xi = 0, open.
@@ -44,11 +44,28 @@
 namespace gs::dem {
 
 /// Read-only particle fields the pair pass needs; vectors are xyz-interleaved (Eigen Vec3 arrays).
+/// What the pair pass reads of one bead, in one record of three aligned 32-byte rows, so that a
+/// candidate's two beads are six vector loads (transposed across the four lanes) instead of
+/// twenty gathers. The stepper refreshes these wherever it moves beads.
+struct alignas(32) PairBead {
+  Real position[3], radius;                   ///< [m]
+  Real velocity[3], unused_velocity;          ///< [m/s]
+  Real angular_velocity[3], unused_rotation;  ///< [rad/s]
+};
+
+inline void pack_pair_bead(PairBead& b, const Vec3& x, const Vec3& v, const Vec3& w, Real r) {
+  for (int a = 0; a < 3; ++a) {
+    b.position[a] = x[a];
+    b.velocity[a] = v[a];
+    b.angular_velocity[a] = w[a];
+  }
+  b.radius = r;
+  b.unused_velocity = b.unused_rotation = 0;
+}
+
+/// The beads the pair pass reads, by slot.
 struct PairParticles {
-  const Real* position;
-  const Real* velocity;
-  const Real* angular_velocity;
-  const Real* radius;
+  const PairBead* beads;
 };
 
 /// Candidates [begin, end) one at a time. Returns true if a touching overlap exceeds
@@ -60,7 +77,8 @@ bool pair_range_scalar(const ContactConstants& c, Real dt, Real overlap_limit,
   bool fault = false;
   for (std::size_t t = begin; t < end; ++t) {
     const Index i = l.i[t], j = l.j[t];
-    const Vec3 x_i(p.position + 3 * i), x_j(p.position + 3 * j);
+    const PairBead &b_i = p.beads[i], &b_j = p.beads[j];
+    const Vec3 x_i(b_i.position), x_j(b_j.position);
     const Vec3 d = x_i - x_j + Vec3(l.offset_x[t], 0.0, l.offset_z[t]);
     const Real dist_sq = d.squaredNorm();
     const Real radius_sum = l.radius_sum[t];
@@ -75,13 +93,13 @@ bool pair_range_scalar(const ContactConstants& c, Real dt, Real overlap_limit,
     const Real dist = std::sqrt(dist_sq);
     const Real overlap = radius_sum - dist;
     const Vec3 normal = d * (1.0 / dist);
-    const Real r_i = p.radius[i], r_j = p.radius[j];
+    const Real r_i = b_i.radius, r_j = b_j.radius;
     const ContactCoefficients cc{radius_sum, l.normal[t], l.damping[t], l.rolling_lever[t]};
     Vec3 xi(l.xi_x[t], l.xi_y[t], l.xi_z[t]);
-    const ContactResult r = evaluate_contact<Model>(
-        c, cc, dt, normal, overlap, Vec3(p.velocity + 3 * i) - Vec3(p.velocity + 3 * j),
-        Vec3(p.angular_velocity + 3 * i), Vec3(p.angular_velocity + 3 * j), r_i - 0.5 * overlap,
-        r_j - 0.5 * overlap, cc.rolling_lever, xi);
+    const ContactResult r =
+        evaluate_contact<Model>(c, cc, dt, normal, overlap, Vec3(b_i.velocity) - Vec3(b_j.velocity),
+                                Vec3(b_i.angular_velocity), Vec3(b_j.angular_velocity),
+                                r_i - 0.5 * overlap, r_j - 0.5 * overlap, cc.rolling_lever, xi);
     if constexpr (Model::has_friction) {
       l.xi_x[t] = xi.x();
       l.xi_y[t] = xi.y();
@@ -127,15 +145,14 @@ struct V3 {
   V x, y, z;
 };
 
-/// base[idx] for four 32-bit indices. The masked form with a zero source avoids GCC 12's
-/// uninitialised-source warning of _mm256_i32gather_pd; it is the same instruction.
-inline V gather(const Real* base, __m128i idx) {
-  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, idx,
-                                  _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
-}
-/// Components of the Vec3 array `base` at the four indices `idx3` = 3 * index.
-inline V3 gather3(const Real* base, __m128i idx3) {
-  return {gather(base, idx3), gather(base + 1, idx3), gather(base + 2, idx3)};
+/// Rows r0..r3 (one lane's record row each) to columns c0..c3 (one field across the lanes).
+inline void transpose4(V r0, V r1, V r2, V r3, V& c0, V& c1, V& c2, V& c3) {
+  const V t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+  const V t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+  c0 = _mm256_permute2f128_pd(t0, t2, 0x20);
+  c1 = _mm256_permute2f128_pd(t1, t3, 0x20);
+  c2 = _mm256_permute2f128_pd(t0, t2, 0x31);
+  c3 = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 inline V3 sub3(const V3& a, const V3& b) {
   return {sub(a.x, b.x), sub(a.y, b.y), sub(a.z, b.z)};
@@ -207,12 +224,18 @@ bool pair_range_avx2(const ContactConstants& c, Real dt, Real overlap_limit, con
   const V abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffff));
   int fault_bits = 0;
   for (std::size_t t = begin; t < end; t += CandidateLanes::kLanes) {
-    const __m128i idx_i = _mm_loadu_si128(reinterpret_cast<const __m128i*>(l.i.data() + t));
-    const __m128i idx_j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(l.j.data() + t));
-    const __m128i idx3_i = _mm_add_epi32(_mm_add_epi32(idx_i, idx_i), idx_i);
-    const __m128i idx3_j = _mm_add_epi32(_mm_add_epi32(idx_j, idx_j), idx_j);
-
-    const V3 x_i = gather3(p.position, idx3_i), x_j = gather3(p.position, idx3_j);
+    const Real* row_i[4];
+    const Real* row_j[4];
+    for (std::size_t lane = 0; lane < CandidateLanes::kLanes; ++lane) {
+      row_i[lane] = p.beads[l.i[t + lane]].position;
+      row_j[lane] = p.beads[l.j[t + lane]].position;
+    }
+    V3 x_i, x_j;
+    V r_i, r_j;
+    transpose4(_mm256_load_pd(row_i[0]), _mm256_load_pd(row_i[1]), _mm256_load_pd(row_i[2]),
+               _mm256_load_pd(row_i[3]), x_i.x, x_i.y, x_i.z, r_i);
+    transpose4(_mm256_load_pd(row_j[0]), _mm256_load_pd(row_j[1]), _mm256_load_pd(row_j[2]),
+               _mm256_load_pd(row_j[3]), x_j.x, x_j.y, x_j.z, r_j);
     const V3 d = {add(sub(x_i.x, x_j.x), _mm256_loadu_pd(l.offset_x.data() + t)),
                   add(sub(x_i.y, x_j.y), zero),
                   add(sub(x_i.z, x_j.z), _mm256_loadu_pd(l.offset_z.data() + t))};
@@ -239,9 +262,16 @@ bool pair_range_avx2(const ContactConstants& c, Real dt, Real overlap_limit, con
     const V dist = _mm256_sqrt_pd(dist_sq);
     const V overlap = sub(radius_sum, dist);
     const V3 n = scale3(_mm256_div_pd(one, dist), d);
-    const V r_i = gather(p.radius, idx_i);
-    const V r_j = gather(p.radius, idx_j);
-    const V3 v = sub3(gather3(p.velocity, idx3_i), gather3(p.velocity, idx3_j));
+    // v_i - v_j per lane before the transpose: the same subtractions, one transpose fewer.
+    V3 v;
+    {
+      V unused;
+      transpose4(sub(_mm256_load_pd(row_i[0] + 4), _mm256_load_pd(row_j[0] + 4)),
+                 sub(_mm256_load_pd(row_i[1] + 4), _mm256_load_pd(row_j[1] + 4)),
+                 sub(_mm256_load_pd(row_i[2] + 4), _mm256_load_pd(row_j[2] + 4)),
+                 sub(_mm256_load_pd(row_i[3] + 4), _mm256_load_pd(row_j[3] + 4)), v.x, v.y, v.z,
+                 unused);
+    }
 
     // Hertz: k_n = c_n sqrt(delta), F_el = k_n delta (NaN in open lanes, masked below).
     const V sqrt_delta = _mm256_sqrt_pd(overlap);
@@ -260,8 +290,13 @@ bool pair_range_avx2(const ContactConstants& c, Real dt, Real overlap_limit, con
 
     V3 w_i{}, w_j{};
     if constexpr (Model::has_friction || Model::has_rolling) {
-      w_i = gather3(p.angular_velocity, idx3_i);
-      w_j = gather3(p.angular_velocity, idx3_j);
+      V unused;
+      transpose4(_mm256_load_pd(row_i[0] + 8), _mm256_load_pd(row_i[1] + 8),
+                 _mm256_load_pd(row_i[2] + 8), _mm256_load_pd(row_i[3] + 8), w_i.x, w_i.y, w_i.z,
+                 unused);
+      transpose4(_mm256_load_pd(row_j[0] + 8), _mm256_load_pd(row_j[1] + 8),
+                 _mm256_load_pd(row_j[2] + 8), _mm256_load_pd(row_j[3] + 8), w_j.x, w_j.y, w_j.z,
+                 unused);
     }
     if constexpr (Model::has_friction) {
       const V lever_i = sub(r_i, mul(half, overlap)), lever_j = sub(r_j, mul(half, overlap));

@@ -85,6 +85,13 @@ Scene make_scene(const ContactConstants& c, std::size_t candidates, std::uint64_
   return s;
 }
 
+std::vector<PairBead> pack(const Scene& s) {
+  std::vector<PairBead> beads(s.radius.size());
+  for (std::size_t k = 0; k < beads.size(); ++k)
+    pack_pair_bead(beads[k], s.position[k], s.velocity[k], s.spin[k], s.radius[k]);
+  return beads;
+}
+
 bool close(Real a, Real b, Real scale) {
   return std::abs(a - b) <= 1e-12 * scale;
 }
@@ -105,8 +112,8 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
   const Real dt = 1e-7;
   const std::size_t candidates = 403;  // 100 full groups of 4 and a tail of 3
   const Scene scene = make_scene(c, candidates, 17);
-  const PairParticles view{scene.position.data()->data(), scene.velocity.data()->data(),
-                           scene.spin.data()->data(), scene.radius.data()};
+  const std::vector<PairBead> beads = pack(scene);
+  const PairParticles view{beads.data()};
 
   // Reference: evaluate_contact per candidate, with the geometry written out here.
   std::vector<Vec3> force(candidates), torque_i(candidates), torque_j(candidates), xi(candidates);
@@ -200,8 +207,8 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
 TEST(PairKernelFault, FlagsAnOverlapAboveTheLimit) {
   const ContactConstants c = make_contact_constants(Material{});
   const Scene scene = make_scene(c, 9, 3);
-  const PairParticles view{scene.position.data()->data(), scene.velocity.data()->data(),
-                           scene.spin.data()->data(), scene.radius.data()};
+  const std::vector<PairBead> beads = pack(scene);
+  const PairParticles view{beads.data()};
   using Model = ContactModel<true, true, true>;
   CandidateLanes l = scene.lanes;
   // A limit of zero: any touching candidate is a fault (the scene has touching ones).
