@@ -20,19 +20,29 @@ namespace gs::dem {
 
 namespace {
 
-constexpr std::size_t kBeadBlock = 512;   // beads per block of the reductions (fixed: see header)
-constexpr std::size_t kPairGrain = 1024;  // candidates per task of the pair pass (a multiple of
-                                          // the lane count); any value, same result
+// Beads per block of the bead pass and its reductions (fixed, so that sums never depend on the
+// thread count); also the unit of work of the pair pass, see for_each_block.
+constexpr std::size_t kBeadBlock = 256;
 
 std::size_t block_count(std::size_t n) {
   return (n + kBeadBlock - 1) / kBeadBlock;
 }
 
+/// Runs body(b, begin, end) for every block of beads. Every parallel pass of a step goes through
+/// here with a static partition, so a block's beads, and the candidates whose i they are, stay
+/// with the same thread from pass to pass and step to step: the data one pass writes is then
+/// mostly read by the same core in the next, not pulled across from the other one. Measured on
+/// the 4100-bead bench at 2 threads: 2.5e7 particle-steps/s, against 1.7e7 to 2.1e7 with TBB's
+/// default (auto) partitioner and with its affinity_partitioner.
 template <class F>
-void for_each_block(std::size_t n, F&& body) {
-  tbb::parallel_for(std::size_t(0), block_count(n), [&](std::size_t b) {
-    body(b, b * kBeadBlock, std::min(n, (b + 1) * kBeadBlock));
-  });
+void for_each_block(std::size_t n, const tbb::static_partitioner& partitioner, F&& body) {
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, block_count(n), 1),
+      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t b = r.begin(); b != r.end(); ++b)
+          body(b, b * kBeadBlock, std::min(n, (b + 1) * kBeadBlock));
+      },
+      partitioner);
 }
 
 /// A bead touching a wall (a minority of beads): kept out of line so that the bead pass around
@@ -204,7 +214,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     for (int w = 0; w < 2; ++w) advance_wall(s.walls[w], s.time, dt);
     if (!drifted) {
       ScopedTimer timer(timing_, timers_.integrate);
-      for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
+      for_each_block(n, partitioner_, [&](std::size_t b, std::size_t begin, std::size_t end) {
         DisplacementMax max;
         for (std::size_t k = begin; k < end; ++k) {
           half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
@@ -259,11 +269,15 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
     ScopedTimer timer(timing_, timers_.pair_forces);
     CandidateLanes& lanes = cand.lanes;
     const PairParticles view{pair_beads_.data()};
-    const std::size_t chunks = (lanes.padded_size() + kPairGrain - 1) / kPairGrain;
-    tbb::parallel_for(std::size_t(0), chunks, [&](std::size_t chunk) {
-      const std::size_t begin = chunk * kPairGrain;
-      const std::size_t end = std::min(lanes.padded_size(), begin + kPairGrain);
-      if (pair_range<Model>(c, dt, overlap_limit, view, lanes, begin, end))
+    // Block b's candidates are the lane groups from the one holding bead b*kBeadBlock's first
+    // candidate: disjoint, lane-aligned ranges that follow the bead blocks.
+    const auto group_start = [&](std::size_t bead) {
+      if (bead >= n) return lanes.padded_size();
+      return std::size_t(cand.first_of[bead]) / CandidateLanes::kLanes * CandidateLanes::kLanes;
+    };
+    for_each_block(n, partitioner_, [&](std::size_t, std::size_t begin, std::size_t end) {
+      if (pair_range<Model>(c, dt, overlap_limit, view, lanes, group_start(begin),
+                            group_start(end)))
         fault_.store(true, std::memory_order_relaxed);
     });
   }
@@ -273,7 +287,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   ScopedTimer timer(timing_, timers_.bead_pass);
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
-  for_each_block(n, [&](std::size_t b, std::size_t begin, std::size_t end) {
+  for_each_block(n, partitioner_, [&](std::size_t b, std::size_t begin, std::size_t end) {
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
     DisplacementMax max;

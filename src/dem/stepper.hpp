@@ -1,6 +1,7 @@
 #pragma once
 // The shared DEM stepper: every protocol advances its DemState through this one class.
 
+#include <oneapi/tbb/partitioner.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <atomic>
@@ -59,6 +60,7 @@ class Stepper {
   DemState& state_;
   int threads_;
   tbb::task_arena arena_;
+  tbb::static_partitioner partitioner_;  // shared by every parallel pass, see stepper.cpp
   bool timing_ = false;
   StepperTimers timers_;
   ContactConstants constants_;
