@@ -58,6 +58,7 @@ run_gs() {
   settle
   out=$("$gs" bench run --scene "$scene" --steps "$steps" --warmup "$warmup" --threads "$1" \
     --variant "$2") || die "grainsweep bench run failed (threads $1, variant $2)"
+  printf '%s\n' "$out" > "$work/gs_$1_$2.out"  # the last run's details, printed at the end
   sed -n 's/^particle_steps_per_s=//p' <<< "$out" | tail -1
 }
 
@@ -105,5 +106,8 @@ echo "grainsweep skipping variants, 1 thread, once each (particle-steps/s):"
 for v in no-rolling frictionless no-damping; do
   printf '  %-13s %s\n' "$v" "$(run_gs 1 "$v")"
 done
+echo
+echo "grainsweep's own report of its last full-model runs (1 and 2 threads):"
+sed 's/^/  /' "$work/gs_1_full.out" "$work/gs_2_full.out"
 echo "load at the end: $(uptime | sed 's/.*load/load/')"
 echo "ratio_1core=$(median "${r1[@]}") ratio_2core=$(median "${r2[@]}") speedup_2threads=$(median "${s2[@]}")"

@@ -1,5 +1,7 @@
 #include "cli/bench_command.hpp"
 
+#include "cli/bench_kernel.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -113,6 +115,7 @@ int run_bench(const RunOptions& o) {
   dem::Stepper stepper(s, o.threads);
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
+  const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
   stepper.set_timing(true);
   const auto t0 = std::chrono::steady_clock::now();
   stepper.run(o.steps);
@@ -128,12 +131,13 @@ int run_bench(const RunOptions& o) {
               o.threads, n, static_cast<long long>(o.steps), seconds);
   std::printf(
       "  contacts per bead %.3f (bead-bead %.3f, coordination %.3f), neighbour pairs per "
-      "bead %.3f, rebuilds per 1000 steps %.2f\n",
+      "bead %.3f, rebuilds per 1000 steps %.2f (thin list %.2f)\n",
       contacts / n, double(c.pair_contacts) / n, c.coordination(), double(s.pairs.size()) / n,
-      1000.0 * double(s.rebuild_count - rebuilds0) / o.steps);
+      1000.0 * double(s.rebuild_count - rebuilds0) / o.steps,
+      1000.0 * double(stepper.timers().candidate_rebuilds - thin_rebuilds0) / o.steps);
   std::printf(
-      "  time share: pair forces %.1f %%, bead pass (gather, walls, kick) %.1f %%, "
-      "integration %.1f %%, neighbour search %.1f %%\n",
+      "  time share: pair forces %.1f %%, bead pass (force gather, walls, kick, next step's "
+      "drift) %.1f %%, separate drift (a run's first step) %.1f %%, neighbour search %.1f %%\n",
       100 * t.pair_forces / total, 100 * t.bead_pass / total, 100 * t.integrate / total,
       100 * t.neighbor / total);
   std::printf("  ns per contact-update %.2f, ns per neighbour pair %.2f\n",
@@ -172,6 +176,8 @@ void add_bench_command(CLI::App& app) {
       "!--file-order", r->cell_order,
       "Keep the scene's bead order (default: beads sorted by cell, as LIGGGHTS sorts atoms)");
   run->callback([r] { run_bench(*r); });
+
+  add_bench_kernel_command(*bench);
 
   auto scene = std::make_shared<std::string>("data/bench/packed_4100.json");
   auto out = std::make_shared<std::string>("packed_4100.data");

@@ -1,0 +1,100 @@
+// What each contact term costs, measured where nothing else can differ: the stepped benchmark
+// (`bench run --variant`) changes the dynamics too when a term is removed (without friction the
+// packing unjams and flows, so it rebuilds its lists 50 times as often), which hides the kernel's
+// own saving. Here the pair pass runs repeatedly over one frozen thin list, from the same history
+// each repetition, for every ContactModel specialisation.
+
+#include "cli/bench_kernel.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dem/contact/contact_model.hpp"
+#include "dem/neighbor/spatial_order.hpp"
+#include "dem/simd/pair_kernel.hpp"
+#include "dem/stepper.hpp"
+#include "io/scene_json.hpp"
+
+namespace gs::cli {
+
+namespace {
+
+struct KernelOptions {
+  std::string scene = "data/bench/packed_4100.json";
+  int repetitions = 2000;
+};
+
+template <class Model>
+void time_model(const char* name, const dem::ContactConstants& c, Real dt,
+                const dem::PairParticles& beads, const dem::CandidateLanes& frozen,
+                std::size_t touching, int repetitions) {
+  dem::CandidateLanes lanes = frozen;
+  const std::size_t padded = lanes.padded_size();
+  double best = 1e300;
+  // Best of five blocks of repetitions: the least disturbed estimate on a shared machine.
+  for (int block = 0; block < 5; ++block) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int r = 0; r < repetitions; ++r) {
+      lanes.xi_x = frozen.xi_x;  // the same history every time, so the slip pattern is fixed
+      lanes.xi_y = frozen.xi_y;
+      lanes.xi_z = frozen.xi_z;
+      dem::pair_range<Model>(c, dt, 1.0, beads, lanes, 0, padded);
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::min(best, s / repetitions);
+  }
+  // The history copy is timed too; measured alone it is below 2 % of the full model's time.
+  std::printf("  %-34s %8.2f ns per candidate  %8.2f ns per touching contact\n", name,
+              1e9 * best / double(padded), 1e9 * best / double(touching));
+}
+
+void run_kernel(const KernelOptions& o) {
+  io::Scene scene = io::load_scene(o.scene);
+  dem::DemState& s = scene.state;
+  dem::sort_beads_by_cell(s);
+  dem::Stepper stepper(s, 1);
+  stepper.run(1);  // builds the lists and the thin list
+  const dem::CandidateLanes& lanes = stepper.candidates().lanes;
+  std::vector<dem::PairBead> beads(s.particles.size());
+  for (std::size_t k = 0; k < beads.size(); ++k)
+    dem::pack_pair_bead(beads[k], s.particles.position[k], s.particles.velocity[k],
+                        s.particles.angular_velocity[k], s.particles.radius[k]);
+  const dem::PairParticles view{beads.data()};
+  std::size_t touching = 0;
+  for (dem::ContactStatus st : lanes.status) touching += st != dem::ContactStatus::open;
+  const dem::ContactConstants c = dem::make_contact_constants(s.material);
+  std::printf("pair kernel on %s: %zu candidates (%zu touching), %d repetitions x 5, best block\n",
+              o.scene.c_str(), lanes.padded_size(), touching, o.repetitions);
+  using namespace dem;
+  const Real dt = s.settings.dt;
+  time_model<ContactModel<true, true, true>>("full (friction, rolling, damping)", c, dt, view,
+                                             lanes, touching, o.repetitions);
+  time_model<ContactModel<true, false, true>>("no rolling", c, dt, view, lanes, touching,
+                                              o.repetitions);
+  time_model<ContactModel<true, true, false>>("no damping", c, dt, view, lanes, touching,
+                                              o.repetitions);
+  time_model<ContactModel<false, true, true>>("frictionless (rolling, damping)", c, dt, view, lanes,
+                                              touching, o.repetitions);
+  time_model<ContactModel<false, false, true>>("frictionless, no rolling", c, dt, view, lanes,
+                                               touching, o.repetitions);
+  time_model<ContactModel<false, false, false>>("Hertz only", c, dt, view, lanes, touching,
+                                                o.repetitions);
+}
+
+}  // namespace
+
+void add_bench_kernel_command(CLI::App& bench) {
+  auto o = std::make_shared<KernelOptions>();
+  CLI::App* k = bench.add_subcommand(
+      "kernel", "Time the pair-force kernel alone for each set of contact terms (frozen list)");
+  k->add_option("--scene", o->scene, "Scene JSON")->capture_default_str();
+  k->add_option("--repetitions", o->repetitions, "Kernel passes per timed block")
+      ->capture_default_str();
+  k->callback([o] { run_kernel(*o); });
+}
+
+}  // namespace gs::cli
