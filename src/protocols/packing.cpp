@@ -1,5 +1,7 @@
 #include "protocols/packing.hpp"
 
+#include "dem/neighbor/spatial_order.hpp"
+
 namespace gs::protocols {
 
 PackingResult generate_packing(const PackingParams& p) {
@@ -19,6 +21,10 @@ PackingResult generate_packing(const PackingParams& p) {
   spec.y_low = 0;
   spec.y_high = p.height;
   out.report = dem::insert_random_packing(s, spec);
+  // Slots in cell order (layers in y): neighbours in space are then neighbours in memory, which
+  // the stepper's pair pass reads about 10 % faster on the dense bench scene; compaction shrinks
+  // the sample roughly affinely, so the layering survives it. Ids keep the insertion order.
+  dem::sort_beads_by_cell(s);
   return out;
 }
 

@@ -27,3 +27,5 @@ grainsweep_add_test(NAME validation_determinism LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_determinism.cpp)
 grainsweep_add_test(NAME validation_numerical_safety LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_numerical_safety.cpp)
+grainsweep_add_test(NAME validation_bead_order LABEL validation
+  LIBS validation_support grainsweep_dem SOURCES test_bead_order.cpp)
