@@ -3,7 +3,12 @@ add_library(grainsweep_protocols STATIC
   packing.cpp
   preparation.cpp
   quasistatic.cpp
+  records_file.cpp
+  records_h5.cpp
+  results_files.cpp
   stage_context.cpp
   stage_runner.cpp
 )
-target_link_libraries(grainsweep_protocols PUBLIC grainsweep_dem nlohmann_json::nlohmann_json)
+# io sits below protocols (ARCHITECTURE.md): the records' HDF5 form uses its helpers.
+target_link_libraries(grainsweep_protocols PUBLIC grainsweep_dem grainsweep_io
+  nlohmann_json::nlohmann_json)
