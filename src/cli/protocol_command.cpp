@@ -1,5 +1,6 @@
 #include "cli/protocol_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "protocols/packing.hpp"
 #include "protocols/preparation.hpp"
 #include "protocols/quasistatic.hpp"
+#include "protocols/results_files.hpp"
 
 namespace gs::cli {
 
@@ -37,16 +39,63 @@ protocols::StageContext context(int threads) {
 struct PrepareOptions {
   std::int64_t beads = 1000;
   double stress = 1e5, box = 5e-3, perturbation_time = 0.01, extra_relaxation = 0;
+  double compaction_time = protocols::CompactionParams{}.duration;
+  bool full_compaction = false;
   double prep_air_damping = 2e-5, gain = 0.05;
   std::uint64_t seed = 1;
-  int threads = 2;
-  std::string out = "sample.h5";
+  int threads = 2, extra_pieces = 5;
+  std::string out = "sample.h5", records;
 };
 
+/// Where a command's HDF5 records go unless --records names a file: beside `path`, with its
+/// ".h5" replaced by `suffix` (sample.h5 -> sample.records.h5).
+std::string records_path(const std::string& given, const std::string& path,
+                         const std::string& suffix) {
+  if (!given.empty()) return given;
+  const bool h5 = path.size() > 3 && path.compare(path.size() - 3, 3, ".h5") == 0;
+  return (h5 ? path.substr(0, path.size() - 3) : path) + suffix;
+}
+
+/// Prints one stage's end and the sample it left: the record after every stage shows which stage
+/// moved l_y, phi and Z (measuring what ending a stage early costs).
+protocols::StageOutcome report_stage(const protocols::StageReport& r, const dem::DemState& s) {
+  const protocols::StageOutcome o{r, protocols::record_sample(s)};
+  std::printf("%s: %s (%.4f s simulated, %lld steps, %.1f s wall)\n", r.stage.c_str(),
+              r.reason.c_str(), r.simulated_time, static_cast<long long>(r.steps), r.wall_seconds);
+  std::printf("  after %s: l_y %.9e m, phi %.6f, Z %.5f, Z without rattlers %.5f (%lld rattlers)\n",
+              r.stage.c_str(), o.after.height, o.after.packing_fraction, o.after.coordination,
+              o.after.coordination_without_rattlers, static_cast<long long>(o.after.rattlers));
+  std::fflush(stdout);
+  return o;
+}
+
+json outcome_json(const protocols::StageOutcome& o) {
+  json j = o.report.to_json();
+  j["sample_after"] = o.after.to_json();
+  return j;
+}
+
+json prepare_parameters(const PrepareOptions& o) {
+  return {{"beads", o.beads},
+          {"stress_Pa", o.stress},
+          {"box_m", o.box},
+          {"seed", o.seed},
+          {"compaction_time_s", o.compaction_time},
+          {"full_compaction", o.full_compaction},
+          {"perturbation_time_s", o.perturbation_time},
+          {"extra_relaxation_s", o.extra_relaxation},
+          {"extra_relaxation_pieces", o.extra_pieces},
+          {"prep_air_damping_kg_s", o.prep_air_damping},
+          {"servo_gain", o.gain},
+          {"threads", o.threads}};
+}
+
 /// Packing, compaction, perturbation, relaxation. Compaction and relaxation end on the
-/// equilibrium criterion; the perturbation runs `perturbation_time` (the paper: 2 s). With
-/// --extra-relaxation T the relaxation continues T more seconds past its criterion, to measure
-/// what ending early changed.
+/// equilibrium criterion (--full-compaction runs the whole --compaction-time instead, as the
+/// paper does); the perturbation runs `perturbation_time` (the paper: 2 s). With
+/// --extra-relaxation T the relaxation continues T more seconds past its criterion, recorded in
+/// --extra-pieces equal pieces, to measure what ending early changed; the checkpoint keeps the
+/// sample as the criterion left it.
 void prepare(const PrepareOptions& o) {
   protocols::PackingParams pp;
   pp.count = o.beads;
@@ -58,60 +107,81 @@ void prepare(const PrepareOptions& o) {
   spec.radius_large = pp.radius_large;
   spec.mass_fraction_small = pp.mass_fraction_small;
   pp.height = dem::solid_volume(spec) / (o.box * o.box * 0.3);  // insert at phi = 0.3
-  json report;
+  protocols::PreparationResults results;
+  results.parameters_json = prepare_parameters(o).dump();
   auto t0 = std::chrono::steady_clock::now();
   protocols::PackingResult packed = protocols::generate_packing(pp);
   dem::DemState& s = packed.state;
-  report["packing"] = {{"small", packed.report.small},
-                       {"large", packed.report.large},
-                       {"packing_fraction", packed.report.packing_fraction},
-                       {"wall_seconds", seconds_since(t0)}};
+  results.packing = packed.report;
+  results.packing_wall_seconds = seconds_since(t0);
+  std::printf("packing: %lld small, %lld large, phi %.4f (%.1f s wall)\n",
+              static_cast<long long>(packed.report.small),
+              static_cast<long long>(packed.report.large), packed.report.packing_fraction,
+              results.packing_wall_seconds);
   protocols::StageContext ctx = context(o.threads);
   const double air = s.material.air_damping;
   s.material.air_damping = o.prep_air_damping;
   protocols::CompactionParams c;
   c.stress = o.stress;
   c.servo.gain_p = o.gain;
-  const protocols::StageReport rc = protocols::run_compaction(s, c, ctx);
-  report["compaction"] = rc.to_json();
-  std::printf("compaction: %s (%.4f s simulated, %.1f s wall)\n", rc.reason.c_str(),
-              rc.simulated_time, rc.wall_seconds);
+  c.duration = o.compaction_time;
+  c.criterion.enabled = !o.full_compaction;
+  results.stages.push_back(report_stage(protocols::run_compaction(s, c, ctx), s));
   s.material.air_damping = air;
   protocols::PerturbationParams pert;
   pert.stress = o.stress;
   pert.duration = o.perturbation_time;
   pert.servo.gain_p = o.gain;
-  const protocols::StageReport rp = protocols::run_perturbation(s, pert, ctx);
-  report["perturbation"] = rp.to_json();
-  std::printf("perturbation: %s (%.4f s simulated, %.1f s wall)\n", rp.reason.c_str(),
-              rp.simulated_time, rp.wall_seconds);
+  results.stages.push_back(report_stage(protocols::run_perturbation(s, pert, ctx), s));
   protocols::RelaxationParams rel;
   rel.stress = o.stress;
   rel.servo.gain_p = o.gain;
-  const protocols::StageReport rr = protocols::run_relaxation(s, rel, ctx);
-  report["relaxation"] = rr.to_json();
-  std::printf("relaxation: %s (%.4f s simulated, %.1f s wall)\n", rr.reason.c_str(),
-              rr.simulated_time, rr.wall_seconds);
-  const protocols::SampleRecord rec = protocols::record_sample(s);
-  report["sample"] = rec.to_json();
-  std::printf("sample: %s\n", rec.to_json().dump().c_str());
+  results.stages.push_back(report_stage(protocols::run_relaxation(s, rel, ctx), s));
+  results.sample = protocols::record_sample(s);
+  json report;
+  report["parameters"] = prepare_parameters(o);
+  report["packing"] = {{"small", packed.report.small},
+                       {"large", packed.report.large},
+                       {"packing_fraction", packed.report.packing_fraction},
+                       {"wall_seconds", results.packing_wall_seconds}};
+  for (const protocols::StageOutcome& st : results.stages)
+    report[st.report.stage] = outcome_json(st);
+  report["sample"] = results.sample.to_json();
+  std::printf("sample: %s\n", report["sample"].dump().c_str());
   io::write_checkpoint(o.out, s, report);
   if (o.extra_relaxation > 0) {
     dem::DemState longer = s;
     protocols::RelaxationParams more = rel;
-    more.duration = o.extra_relaxation;
+    more.duration = o.extra_relaxation / std::max(1, o.extra_pieces);
     more.criterion.enabled = false;
-    const protocols::StageReport rx = protocols::run_relaxation(longer, more, ctx);
-    const protocols::SampleRecord later = protocols::record_sample(longer);
-    report["extra_relaxation"] = {{"report", rx.to_json()}, {"sample", later.to_json()}};
-    std::printf("after %.4f s more relaxation: height %+.3e (rel), phi %+.3e, Z %+.3e\n",
-                rx.simulated_time, later.height / rec.height - 1,
-                later.packing_fraction - rec.packing_fraction,
-                later.coordination - rec.coordination);
+    const protocols::SampleRecord& rec = results.sample;
+    double simulated = 0;
+    for (int piece = 0; piece < std::max(1, o.extra_pieces); ++piece) {
+      protocols::StageOutcome x{protocols::run_relaxation(longer, more, ctx), {}};
+      x.report.stage = "extra_relaxation";
+      x.after = protocols::record_sample(longer);
+      simulated += x.report.simulated_time;
+      const protocols::SampleRecord& later = x.after;
+      std::printf(
+          "after %.4f s more relaxation (piece %.4f s, %lld steps, %.1f s wall): l_y %.9e m "
+          "(%+.3e rel), phi %.6f (%+.3e), Z %.5f (%+.3e), Z without rattlers %.5f (%+.3e), "
+          "rattlers %lld\n",
+          simulated, x.report.simulated_time, static_cast<long long>(x.report.steps),
+          x.report.wall_seconds, later.height, later.height / rec.height - 1,
+          later.packing_fraction, later.packing_fraction - rec.packing_fraction, later.coordination,
+          later.coordination - rec.coordination, later.coordination_without_rattlers,
+          later.coordination_without_rattlers - rec.coordination_without_rattlers,
+          static_cast<long long>(later.rattlers));
+      std::fflush(stdout);
+      report["extra_relaxation"].push_back(outcome_json(x));
+      results.extra_relaxation.push_back(x);
+    }
   }
   io::write_json_file(o.out + ".json", report);
-  std::printf("wrote %s and %s.json (total %.1f s wall)\n", o.out.c_str(), o.out.c_str(),
-              seconds_since(t0));
+  const std::string records = records_path(o.records, o.out, ".records.h5");
+  protocols::write_results(records, results);
+  std::printf("wrote %s, %s.json and %s (total %.1f s wall)\n", o.out.c_str(), o.out.c_str(),
+              records.c_str(), seconds_since(t0));
 }
 
 struct CyclesOptions {
@@ -119,6 +189,7 @@ struct CyclesOptions {
   bool paper_rate = false;
   double transit_times = 20;
   int threads = 2;
+  std::string records;
 };
 
 void cycles(const CyclesOptions& o) {
@@ -159,6 +230,27 @@ void cycles(const CyclesOptions& o) {
   } catch (const InputError& e) {
     std::printf("paper's Eq. (6) as printed: no physical solution (%s)\n", e.what());
   }
+  protocols::CycleResults results;
+  results.parameters_json = json{
+      {"sample", o.sample},
+      {"paper_rate", o.paper_rate},
+      {"transit_times", o.transit_times},
+      {"threads", o.threads}}.dump();
+  results.compression = comp;
+  results.shear = shear;
+  // The uniaxial-strain reading (the one printed first): P-wave modulus K + 4G/3 from the
+  // compression slope.
+  results.derived = {{"compression_slope_Pa", m.compression.slope},
+                     {"compression_hysteresis_ratio", m.compression.hysteresis_ratio},
+                     {"shear_slope_Pa", m.shear.slope},
+                     {"shear_hysteresis_ratio", m.shear.hysteresis_ratio},
+                     {"young_Pa", m.young},
+                     {"poisson_ratio", m.poisson},
+                     {"bulk_modulus_Pa", m.bulk},
+                     {"shear_modulus_Pa", m.shear_modulus}};
+  const std::string records = records_path(o.records, o.sample, ".cycles.h5");
+  protocols::write_results(records, results);
+  std::printf("wrote %s\n", records.c_str());
 }
 
 struct SweepOptions {
@@ -166,6 +258,18 @@ struct SweepOptions {
   double amplitude = 1e-7, from = 2e4, to = 2.5e5;
   int count = 40, periods = 30, averaging = 20, samples = 50, threads = 2;
   double friction = -1, stress = 0, servo_gain = protocols::AcStepParams{}.servo.gain_p;
+  int records_every = 10;
+  std::string records;
+};
+
+/// The per-step analysis the sweep prints, as the records file's summary table.
+struct SweepSummary {
+  std::vector<double> omega, eps_local, eps_drive, coordination, slipping_ratio;
+  io::ColumnTable table() const {
+    return {{"omega_rad_s", "eps_local", "eps_drive", "mean_coordination", "mean_slipping_ratio"},
+            {"rad s-1", "1", "1", "1", "1"},
+            {omega, eps_local, eps_drive, coordination, slipping_ratio}};
+  }
 };
 
 void sweep(const SweepOptions& o) {
@@ -187,6 +291,26 @@ void sweep(const SweepOptions& o) {
   analysis::OscillationOptions fit;
   fit.samples_per_period = std::size_t(o.samples);
   fit.periods_averaged = std::size_t(o.averaging);
+  protocols::SweepResults results;
+  results.parameters_json = json{
+      {"sample", o.sample},
+      {"amplitude_m", o.amplitude},
+      {"omegas_rad_s", omegas},
+      {"periods", o.periods},
+      {"averaging_periods", o.averaging},
+      {"samples_per_period", o.samples},
+      {"friction", o.friction},
+      {"stress_Pa", p.stress},
+      {"servo_gain", o.servo_gain},
+      {"threads", o.threads}}.dump();
+  SweepSummary summary;
+  const std::string records = records_path(o.records, o.sample, ".sweep.h5");
+  // Rewritten every --records-every steps (each write is the whole file, atomically), so an
+  // interrupted sweep keeps what it measured without the cost of a rewrite per step.
+  auto save = [&] {
+    results.summary = summary.table();
+    protocols::write_results(records, results);
+  };
   std::printf("%12s %14s %14s %10s %10s\n", "omega_rad_s", "eps_local", "eps_drive", "<Z_c>",
               "<SCR>");
   protocols::run_sweep(s, p, omegas, ctx, [&](std::size_t k, const protocols::AcStepRecord& r) {
@@ -200,7 +324,15 @@ void sweep(const SweepOptions& o) {
     std::printf("%12.5e %14.6e %14.6e %10.4f %10.5f\n", r.omega, f.amplitude, r.drive_strain, z / n,
                 scr / n);
     std::fflush(stdout);
+    results.steps.push_back(r);
+    summary.omega.push_back(r.omega);
+    summary.eps_local.push_back(f.amplitude);
+    summary.eps_drive.push_back(r.drive_strain);
+    summary.coordination.push_back(z / n);
+    summary.slipping_ratio.push_back(scr / n);
+    if (o.records_every > 0 && (k + 1) % std::size_t(o.records_every) == 0) save();
   });
+  save();
   const analysis::PeakSearch peaks = analysis::find_peaks(omegas, strain);
   std::printf("sweep of %zu frequencies at A = %.3e m: %.1f s wall\n", omegas.size(), o.amplitude,
               seconds_since(t0));
@@ -209,6 +341,7 @@ void sweep(const SweepOptions& o) {
     std::printf("peak at omega = %.5e +- %.2e rad/s, eps_local = %.4e, Q = %s\n", pk.omega,
                 pk.omega_uncertainty, pk.height,
                 pk.q_factor ? std::to_string(*pk.q_factor).c_str() : "n/a");
+  std::printf("wrote %s\n", records.c_str());
 }
 
 }  // namespace
@@ -223,10 +356,18 @@ void add_protocol_command(CLI::App& app) {
   prep->add_option("--stress", p->stress, "Confining stress [Pa]")->capture_default_str();
   prep->add_option("--box", p->box, "Box side lx = lz [m]")->capture_default_str();
   prep->add_option("--seed", p->seed)->capture_default_str();
+  prep->add_option("--compaction-time", p->compaction_time,
+                   "Delta t_1 [s]: the bottom wall's v_max falls to 0 over it (paper: 0.2)")
+      ->capture_default_str();
+  prep->add_flag("--full-compaction", p->full_compaction,
+                 "Run the whole compaction time (paper) instead of ending on the criterion");
   prep->add_option("--perturbation-time", p->perturbation_time, "[s] (paper: 2)")
       ->capture_default_str();
   prep->add_option("--extra-relaxation", p->extra_relaxation,
                    "Continue relaxing this long [s] past the criterion, to measure its effect")
+      ->capture_default_str();
+  prep->add_option("--extra-pieces", p->extra_pieces,
+                   "Record the extra relaxation after each of this many equal pieces")
       ->capture_default_str();
   prep->add_option("--prep-air-damping", p->prep_air_damping,
                    "Air damping during compaction [kg/s]")
@@ -234,6 +375,9 @@ void add_protocol_command(CLI::App& app) {
   prep->add_option("--servo-gain", p->gain, "Servo gain k_p")->capture_default_str();
   prep->add_option("--threads,-j", p->threads)->capture_default_str();
   prep->add_option("--out,-o", p->out, "Sample checkpoint (HDF5)")->capture_default_str();
+  prep->add_option("--records", p->records,
+                   "Stage records (HDF5, docs/records-format.md; default: OUT with .h5 -> "
+                   ".records.h5)");
   prep->callback([p] { prepare(*p); });
 
   auto c = std::make_shared<CyclesOptions>();
@@ -243,6 +387,8 @@ void add_protocol_command(CLI::App& app) {
   cyc->add_option("--transit-times", c->transit_times, "Leg length in wave transit times")
       ->capture_default_str();
   cyc->add_option("--threads,-j", c->threads)->capture_default_str();
+  cyc->add_option("--records", c->records,
+                  "Cycle series and moduli (HDF5; default: SAMPLE with .h5 -> .cycles.h5)");
   cyc->callback([c] { cycles(*c); });
 
   auto w = std::make_shared<SweepOptions>();
@@ -260,6 +406,11 @@ void add_protocol_command(CLI::App& app) {
   sw->add_option("--servo-gain", w->servo_gain, "Bottom servo k_p during the drive")
       ->capture_default_str();
   sw->add_option("--threads,-j", w->threads)->capture_default_str();
+  sw->add_option("--records", w->records,
+                 "Step records and summary (HDF5; default: SAMPLE with .h5 -> .sweep.h5)");
+  sw->add_option("--records-every", w->records_every,
+                 "Rewrite the records file after every this many steps (and at the end)")
+      ->capture_default_str();
   sw->callback([w] { sweep(*w); });
 }
 
