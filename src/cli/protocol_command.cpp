@@ -333,15 +333,28 @@ void sweep(const SweepOptions& o) {
     if (o.records_every > 0 && (k + 1) % std::size_t(o.records_every) == 0) save();
   });
   save();
-  const analysis::PeakSearch peaks = analysis::find_peaks(omegas, strain);
-  std::printf("sweep of %zu frequencies at A = %.3e m: %.1f s wall\n", omegas.size(), o.amplitude,
-              seconds_since(t0));
+  std::printf("sweep of %zu frequencies at A = %.3e m: %.1f s wall; wrote %s\n", omegas.size(),
+              o.amplitude, seconds_since(t0), records.c_str());
+  // The peak search refuses too short a sweep; the measured steps are already saved, so say why
+  // and stop instead of failing the command.
+  analysis::PeakSearch peaks;
+  try {
+    peaks = analysis::find_peaks(omegas, strain);
+  } catch (const InputError& e) {
+    std::printf("no peak search: %s\n", e.what());
+    return;
+  }
   if (peaks.peaks.empty()) std::printf("no peak: %s\n", peaks.no_peak_reason.c_str());
   for (const analysis::Peak& pk : peaks.peaks)
     std::printf("peak at omega = %.5e +- %.2e rad/s, eps_local = %.4e, Q = %s\n", pk.omega,
                 pk.omega_uncertainty, pk.height,
                 pk.q_factor ? std::to_string(*pk.q_factor).c_str() : "n/a");
-  std::printf("wrote %s\n", records.c_str());
+}
+
+/// Prints a results file as JSON (the records' to_json() forms; 17 significant digits, so every
+/// double is exact; NaN prints as null).
+void show_records(const std::string& path) {
+  std::printf("%s\n", protocols::results_file_to_json(path).dump(2).c_str());
 }
 
 }  // namespace
@@ -412,6 +425,12 @@ void add_protocol_command(CLI::App& app) {
                  "Rewrite the records file after every this many steps (and at the end)")
       ->capture_default_str();
   sw->callback([w] { sweep(*w); });
+
+  auto records = std::make_shared<std::string>();
+  CLI::App* rec = cmd->add_subcommand("records", "Print a protocol results file (HDF5) as JSON");
+  rec->add_option("file", *records, "e.g. sample.records.h5, sample.cycles.h5, sample.sweep.h5")
+      ->required();
+  rec->callback([records] { show_records(*records); });
 }
 
 }  // namespace gs::cli

@@ -156,4 +156,52 @@ SweepResults read_sweep_results(const std::string& path) {
   return r;
 }
 
+// --- JSON view ----------------------------------------------------------------------------------
+
+namespace {
+
+nlohmann::json outcome_json(const StageOutcome& o) {
+  nlohmann::json j = o.report.to_json();
+  j["sample_after"] = o.after.to_json();
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json results_file_to_json(const std::string& path) {
+  using nlohmann::json;
+  const std::string content = read_records_file(path, [](const h5::Group&) {});
+  json j;
+  j["content"] = content;
+  if (content == kPrepare) {
+    const PreparationResults r = read_preparation_results(path);
+    j["parameters"] = json::parse(r.parameters_json);
+    j["packing"] = {{"small", r.packing.small},
+                    {"large", r.packing.large},
+                    {"packing_fraction", r.packing.packing_fraction},
+                    {"wall_seconds", r.packing_wall_seconds}};
+    for (const StageOutcome& o : r.stages) j["stages"].push_back(outcome_json(o));
+    j["sample"] = r.sample.to_json();
+    j["extra_relaxation"] = json::array();
+    for (const StageOutcome& o : r.extra_relaxation)
+      j["extra_relaxation"].push_back(outcome_json(o));
+  } else if (content == kCycles) {
+    const CycleResults r = read_cycle_results(path);
+    j["parameters"] = json::parse(r.parameters_json);
+    j["compression"] = r.compression.to_json();
+    j["shear"] = r.shear.to_json();
+    for (const auto& [name, value] : r.derived) j["derived"][name] = value;
+  } else if (content == kSweep) {
+    const SweepResults r = read_sweep_results(path);
+    j["parameters"] = json::parse(r.parameters_json);
+    for (const AcStepRecord& step : r.steps) j["steps"].push_back(step.to_json());
+    for (std::size_t c = 0; c < r.summary.names.size(); ++c)
+      j["summary"][r.summary.names[c]] = r.summary.columns[c];
+  } else {
+    throw InputError(msg(path, ": holds \"", content,
+                         "\", not the results of protocol prepare, cycles or sweep"));
+  }
+  return j;
+}
+
 }  // namespace gs::protocols

@@ -3,6 +3,8 @@
 // what each command recorded, as records in one HDF5 file, so that the numbers a closing note
 // quotes can be read back exactly instead of being parsed from printed text.
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -56,5 +58,8 @@ void write_results(const std::string& path, const SweepResults& results);
 PreparationResults read_preparation_results(const std::string& path);
 CycleResults read_cycle_results(const std::string& path);
 SweepResults read_sweep_results(const std::string& path);
+
+/// Any of the three files as JSON (the records' to_json() forms), for `protocol records`.
+nlohmann::json results_file_to_json(const std::string& path);
 
 }  // namespace gs::protocols

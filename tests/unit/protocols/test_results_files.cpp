@@ -49,6 +49,12 @@ TEST(ResultsFiles, PreparationRoundTrip) {
   expect_equal(out.sample, in.sample);
   ASSERT_EQ(out.extra_relaxation.size(), 2u);
   EXPECT_TRUE(same_bits(out.extra_relaxation[1].after.height, 9.8e-3));
+  // The JSON view (`protocol records`) keeps the run order and every digit.
+  const nlohmann::json j = results_file_to_json(f.path());
+  EXPECT_EQ(j["content"], "protocol prepare");
+  EXPECT_EQ(j["parameters"]["beads"], 1000);
+  EXPECT_EQ(j["stages"][2]["stage"], "perturbation");
+  EXPECT_TRUE(same_bits(j["sample"]["packing_fraction"].get<double>(), in.sample.packing_fraction));
 }
 
 TEST(ResultsFiles, ReservedStageNameIsRefused) {
