@@ -69,12 +69,6 @@ protocols::StageOutcome report_stage(const protocols::StageReport& r, const dem:
   return o;
 }
 
-json outcome_json(const protocols::StageOutcome& o) {
-  json j = o.report.to_json();
-  j["sample_after"] = o.after.to_json();
-  return j;
-}
-
 json prepare_parameters(const PrepareOptions& o) {
   return {{"beads", o.beads},
           {"stress_Pa", o.stress},
@@ -144,8 +138,7 @@ void prepare(const PrepareOptions& o) {
                        {"large", packed.report.large},
                        {"packing_fraction", packed.report.packing_fraction},
                        {"wall_seconds", results.packing_wall_seconds}};
-  for (const protocols::StageOutcome& st : results.stages)
-    report[st.report.stage] = outcome_json(st);
+  for (const protocols::StageOutcome& st : results.stages) report[st.report.stage] = st.to_json();
   report["sample"] = results.sample.to_json();
   std::printf("sample: %s\n", report["sample"].dump().c_str());
   io::write_checkpoint(o.out, s, report);
@@ -173,7 +166,7 @@ void prepare(const PrepareOptions& o) {
           later.coordination_without_rattlers - rec.coordination_without_rattlers,
           static_cast<long long>(later.rattlers));
       std::fflush(stdout);
-      report["extra_relaxation"].push_back(outcome_json(x));
+      report["extra_relaxation"].push_back(x.to_json());
       results.extra_relaxation.push_back(x);
     }
   }
@@ -371,7 +364,8 @@ void add_protocol_command(CLI::App& app) {
   prep->add_option("--seed", p->seed)->capture_default_str();
   prep->add_option("--compaction-time", p->compaction_time,
                    "Delta t_1 [s]: the bottom wall's v_max falls to 0 over it (paper: 0.2)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   prep->add_flag("--full-compaction", p->full_compaction,
                  "Run the whole compaction time (paper) instead of ending on the criterion");
   prep->add_option("--perturbation-time", p->perturbation_time, "[s] (paper: 2)")
@@ -381,7 +375,8 @@ void add_protocol_command(CLI::App& app) {
       ->capture_default_str();
   prep->add_option("--extra-pieces", p->extra_pieces,
                    "Record the extra relaxation after each of this many equal pieces")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   prep->add_option("--prep-air-damping", p->prep_air_damping,
                    "Air damping during compaction [kg/s]")
       ->capture_default_str();

@@ -158,15 +158,11 @@ SweepResults read_sweep_results(const std::string& path) {
 
 // --- JSON view ----------------------------------------------------------------------------------
 
-namespace {
-
-nlohmann::json outcome_json(const StageOutcome& o) {
-  nlohmann::json j = o.report.to_json();
-  j["sample_after"] = o.after.to_json();
+nlohmann::json StageOutcome::to_json() const {
+  nlohmann::json j = report.to_json();
+  j["sample_after"] = after.to_json();
   return j;
 }
-
-}  // namespace
 
 nlohmann::json results_file_to_json(const std::string& path) {
   using nlohmann::json;
@@ -180,11 +176,10 @@ nlohmann::json results_file_to_json(const std::string& path) {
                     {"large", r.packing.large},
                     {"packing_fraction", r.packing.packing_fraction},
                     {"wall_seconds", r.packing_wall_seconds}};
-    for (const StageOutcome& o : r.stages) j["stages"].push_back(outcome_json(o));
+    for (const StageOutcome& o : r.stages) j["stages"].push_back(o.to_json());
     j["sample"] = r.sample.to_json();
     j["extra_relaxation"] = json::array();
-    for (const StageOutcome& o : r.extra_relaxation)
-      j["extra_relaxation"].push_back(outcome_json(o));
+    for (const StageOutcome& o : r.extra_relaxation) j["extra_relaxation"].push_back(o.to_json());
   } else if (content == kCycles) {
     const CycleResults r = read_cycle_results(path);
     j["parameters"] = json::parse(r.parameters_json);

@@ -21,6 +21,7 @@ namespace gs::protocols {
 struct StageOutcome {
   StageReport report;
   SampleRecord after;
+  nlohmann::json to_json() const;  ///< the report's JSON with "sample_after" added
 };
 
 /// `protocol prepare`.
