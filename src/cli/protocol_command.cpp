@@ -38,7 +38,7 @@ protocols::StageContext context(int threads) {
 
 struct PrepareOptions {
   std::int64_t beads = 1000;
-  double stress = 1e5, box = 5e-3, perturbation_time = 0.01, extra_relaxation = 0;
+  double stress = 1e5, box = 5e-3, perturbation_time = 2.0, extra_relaxation = 0;
   double compaction_time = protocols::CompactionParams{}.duration;
   bool full_compaction = false;
   double prep_air_damping = 2e-5, gain = 0.05;
@@ -368,7 +368,10 @@ void add_protocol_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   prep->add_flag("--full-compaction", p->full_compaction,
                  "Run the whole compaction time (paper) instead of ending on the criterion");
-  prep->add_option("--perturbation-time", p->perturbation_time, "[s] (paper: 2)")
+  prep->add_option(
+          "--perturbation-time", p->perturbation_time,
+          "[s], default the paper's; measured on 1000 beads at 1e5 Pa: 0.2 s gives 82 % of "
+          "its densification, 0.01 s leaves a sample that creeps (moduli off by 15 %)")
       ->capture_default_str();
   prep->add_option("--extra-relaxation", p->extra_relaxation,
                    "Continue relaxing this long [s] past the criterion, to measure its effect")
