@@ -4,7 +4,8 @@
 
 namespace gs::cli {
 
-/// `grainsweep bench prepare|run|kernel|export-lammps`: the stepper benchmark on a dense packed scene.
+/// `grainsweep bench prepare|run|kernel|export-lammps`: the stepper benchmark on a dense packed
+/// scene.
 void add_bench_command(CLI::App& app);
 
 }  // namespace gs::cli

@@ -42,16 +42,8 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
   out.j.resize(m);
   out.shift.resize(m);
   CandidateLanes& l = out.lanes;
-  const std::size_t padded =
-      (m + CandidateLanes::kLanes - 1) / CandidateLanes::kLanes * CandidateLanes::kLanes;
-  // Zero fill gives the inert padding candidate and a zero start for the per-step results.
-  for (auto* v : {&l.i, &l.j}) v->assign(padded, 0);
-  for (auto* v : {&l.offset_x, &l.offset_z, &l.radius_sum, &l.normal, &l.damping, &l.rolling_lever,
-                  &l.xi_x, &l.xi_y, &l.xi_z, &l.force_x, &l.force_y, &l.force_z, &l.torque_i_x,
-                  &l.torque_i_y, &l.torque_i_z})
-    v->assign(padded, 0.0);
-  l.j_side.assign(padded, JSideResult{});
-  l.status.assign(padded, ContactStatus::open);
+  l.assign_zero(m);
+  const std::size_t padded = l.padded_size();
   tbb::parallel_for(std::size_t(0), m, [&](std::size_t t) {
     const Index k = out.pair[t];
     const Index i = pairs.i[k], j = pairs.j[k];

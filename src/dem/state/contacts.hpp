@@ -78,6 +78,19 @@ struct CandidateLanes {
   std::vector<Index> j_slot;
 
   std::size_t padded_size() const { return i.size(); }
+
+  /// Room for `candidates` rounded up to whole lane groups, every array zero filled: the inert
+  /// padding candidate, and a zero start for the per-step results. j_slot is left to the caller.
+  void assign_zero(std::size_t candidates) {
+    const std::size_t padded = (candidates + kLanes - 1) / kLanes * kLanes;
+    for (auto* v : {&i, &j}) v->assign(padded, 0);
+    for (auto* v :
+         {&offset_x, &offset_z, &radius_sum, &normal, &damping, &rolling_lever, &xi_x, &xi_y, &xi_z,
+          &force_x, &force_y, &force_z, &torque_i_x, &torque_i_y, &torque_i_z})
+      v->assign(padded, 0.0);
+    j_side.assign(padded, JSideResult{});
+    status.assign(padded, ContactStatus::open);
+  }
 };
 
 struct ContactCandidates {

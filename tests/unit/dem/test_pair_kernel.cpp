@@ -41,19 +41,13 @@ Scene make_scene(const ContactConstants& c, std::size_t candidates, std::uint64_
     s.spin.push_back(k % 7 == 0 ? Vec3(Vec3::Zero()) : Vec3(Vec3(u(), u(), u()) * 400.0));
   }
   s.count = candidates;
-  const std::size_t padded = (candidates + 3) / 4 * 4;
   CandidateLanes& l = s.lanes;
-  for (auto* v : {&l.i, &l.j}) v->assign(padded, 0);
-  for (auto* v : {&l.offset_x, &l.offset_z, &l.radius_sum, &l.normal, &l.damping, &l.rolling_lever,
-                  &l.xi_x, &l.xi_y, &l.xi_z, &l.force_x, &l.force_y, &l.force_z, &l.torque_i_x,
-                  &l.torque_i_y, &l.torque_i_z})
-    v->assign(padded, 0.0);
-  l.j_side.assign(padded, JSideResult{});
+  l.assign_zero(candidates);
+  const std::size_t padded = l.padded_size();
   // Records in reverse candidate order (the stepper uses j's order): the pass must scatter.
   l.j_slot.resize(padded);
   for (std::size_t t = 0; t < padded; ++t)
     l.j_slot[t] = Index(t < candidates ? candidates - 1 - t : t);
-  l.status.assign(padded, ContactStatus::open);
   for (std::size_t t = 0; t < candidates; ++t) {
     const Index i = Index(2 * t), j = Index(2 * t + 1);
     const Real lx = 2e-3, lz = 3e-3;
