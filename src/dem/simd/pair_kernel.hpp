@@ -192,14 +192,9 @@ inline V negate(V a) {
 inline void store_j_side(JSideResult* records, const Index* slot, const V3& force,
                          const V3& torque) {
   const V zero = _mm256_setzero_pd();
-  const V a0 = _mm256_unpacklo_pd(force.x, force.y), a1 = _mm256_unpackhi_pd(force.x, force.y);
-  const V a2 = _mm256_unpacklo_pd(force.z, torque.x), a3 = _mm256_unpackhi_pd(force.z, torque.x);
-  const V b0 = _mm256_unpacklo_pd(torque.y, torque.z), b1 = _mm256_unpackhi_pd(torque.y, torque.z);
-  const V first[4] = {_mm256_permute2f128_pd(a0, a2, 0x20), _mm256_permute2f128_pd(a1, a3, 0x20),
-                      _mm256_permute2f128_pd(a0, a2, 0x31), _mm256_permute2f128_pd(a1, a3, 0x31)};
-  const V second[4] = {
-      _mm256_permute2f128_pd(b0, zero, 0x20), _mm256_permute2f128_pd(b1, zero, 0x20),
-      _mm256_permute2f128_pd(b0, zero, 0x31), _mm256_permute2f128_pd(b1, zero, 0x31)};
+  V first[4], second[4];
+  transpose4(force.x, force.y, force.z, torque.x, first[0], first[1], first[2], first[3]);
+  transpose4(torque.y, torque.z, zero, zero, second[0], second[1], second[2], second[3]);
   for (int lane = 0; lane < 4; ++lane) {
     // The record as eight doubles: force[0..2], torque[0] | torque[1..2], unused.
     Real* record = reinterpret_cast<Real*>(records + slot[lane]);
