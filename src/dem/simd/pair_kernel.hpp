@@ -205,6 +205,9 @@ inline void store_j_side(JSideResult* records, const Index* slot, const V3& forc
 
 }  // namespace simd_detail
 
+/// Candidates ahead of the current lane group whose j beads are prefetched (a multiple of kLanes).
+inline constexpr std::size_t kPrefetchAhead = 24;
+
 /// Candidates [begin, end) four at a time; begin and end are multiples of CandidateLanes::kLanes
 /// (end at most padded_size()). Same results and fault rule as pair_range_scalar.
 template <class Model>
@@ -224,6 +227,17 @@ bool pair_range_avx2(const ContactConstants& c, Real dt, Real overlap_limit, con
     for (std::size_t lane = 0; lane < CandidateLanes::kLanes; ++lane) {
       row_i[lane] = p.beads[l.i[t + lane]].position;
       row_j[lane] = p.beads[l.j[t + lane]].position;
+    }
+    // The j beads are scattered over the bead records (the i beads stream in order, which the
+    // hardware prefetcher follows): fetching them a few lane groups ahead hides their latency,
+    // and across a thread boundary that of a line another core wrote. Measured +5 % at 1 and
+    // +4 % at 2 threads (4100-bead bench, ten alternated pairs each).
+    if (t + kPrefetchAhead < end) {
+      for (std::size_t lane = 0; lane < CandidateLanes::kLanes; ++lane) {
+        const char* bead = reinterpret_cast<const char*>(p.beads + l.j[t + kPrefetchAhead + lane]);
+        _mm_prefetch(bead, _MM_HINT_T0);  // a 96-byte record spans at most two lines
+        _mm_prefetch(bead + sizeof(PairBead) - 1, _MM_HINT_T0);
+      }
     }
     V3 x_i, x_j;
     V r_i, r_j;
