@@ -304,16 +304,19 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
         f -= Vec3(js.force[0], js.force[1], js.force[2]);
         t -= Vec3(js.torque[0], js.torque[1], js.torque[2]);
       }
+      // The bead's state is worked on in registers and stored once: reloading a vector just
+      // written component by component stalls on store forwarding (perf put 11 % of the pass's
+      // samples on one such load).
+      Vec3 x = p.position[k], v = p.velocity[k], w = p.angular_velocity[k];
       const Real r = p.radius[k];
       bool wall_fault = false;
       for (int side = 0; side < 2; ++side) {
         const Real n_y = inward_normal_y(side);
-        const Real overlap = r - n_y * (p.position[k].y() - s.walls[side].y);
+        const Real overlap = r - n_y * (x.y() - s.walls[side].y);
         Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
         if (overlap > 0) {
-          const ContactResult res =
-              wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap, r,
-                                  p.velocity[k] - wall_velocity[side], p.angular_velocity[k], xi);
+          const ContactResult res = wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap,
+                                                        r, v - wall_velocity[side], w, xi);
           f += res.force;
           t += res.torque_i;
           wall_force[side] -= res.force;
@@ -327,26 +330,27 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
           s.wall_contacts.status[side][k] = ContactStatus::open;
         }
       }
-      f += air_damping_force(c.air_damping, p.velocity[k]);
+      f += air_damping_force(c.air_damping, v);
       f += p.mass[k] * s.settings.gravity;
       p.force[k] = f;
       p.torque[k] = t;
-      if (second_half_kick)
-        half_kick(p.velocity[k], p.angular_velocity[k], f, t, p.inv_mass[k], p.inv_inertia[k], dt);
-      const Real y = p.position[k].y();
+      const Real inv_mass = p.inv_mass[k], inv_inertia = p.inv_inertia[k];
+      if (second_half_kick) half_kick(v, w, f, t, inv_mass, inv_inertia, dt);
       // One test for nine values: a sum is finite only if every term is (an overflow of the sum
       // would need magnitudes near 1e308, far outside any physical state).
-      const bool finite =
-          std::isfinite(p.position[k].sum() + p.velocity[k].sum() + p.angular_velocity[k].sum());
-      const bool bead_fault = wall_fault || !finite || y < s.walls[0].y || y > s.walls[1].y;
+      const bool finite = std::isfinite(x.sum() + v.sum() + w.sum());
+      const bool bead_fault =
+          wall_fault || !finite || x.y() < s.walls[0].y || x.y() > s.walls[1].y;
       if (bead_fault) fault_.store(true, std::memory_order_relaxed);
       // A faulty bead keeps the state its fault was found in, for the error report.
       if (drift_next && !bead_fault) {
-        half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], f, t,
-                            p.inv_mass[k], p.inv_inertia[k], dt);
-        pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k], r);
-        max.add(p.position[k], position_at_candidates_[k]);
+        half_kick_and_drift(x, v, w, f, t, inv_mass, inv_inertia, dt);
+        pack_pair_bead(pair_beads_[k], x, v, w, r);
+        max.add(x, position_at_candidates_[k]);
       }
+      p.position[k] = x;
+      p.velocity[k] = v;
+      p.angular_velocity[k] = w;
     }
     if (drift_next) block_max_candidate_displacement_sq_[b] = max.candidates;
     for (int side = 0; side < 2; ++side) {
