@@ -315,8 +315,11 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
         const Real overlap = r - n_y * (x.y() - s.walls[side].y);
         Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
         if (overlap > 0) {
-          const ContactResult res = wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap,
-                                                        r, v - wall_velocity[side], w, xi);
+          // Copies, so that v and w themselves never have their address taken and can stay in
+          // registers.
+          const Vec3 v_rel = v - wall_velocity[side], spin = w;
+          const ContactResult res =
+              wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap, r, v_rel, spin, xi);
           f += res.force;
           t += res.torque_i;
           wall_force[side] -= res.force;
