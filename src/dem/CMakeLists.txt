@@ -1,4 +1,5 @@
 add_library(grainsweep_dem STATIC
+  block_schedule.cpp
   build/random_packing.cpp
   contact/contact_model.cpp
   neighbor/cell_grid.cpp

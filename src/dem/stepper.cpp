@@ -1,6 +1,5 @@
 #include "dem/stepper.hpp"
 
-#include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/tick_count.h>
 
 #include <algorithm>
@@ -22,27 +21,18 @@ namespace {
 
 // Beads per block of the bead pass and its reductions (fixed, so that sums never depend on the
 // thread count); also the unit of work of the pair pass, see for_each_block.
-constexpr std::size_t kBeadBlock = 256;
+constexpr std::size_t kBeadBlock = 128;
 
 std::size_t block_count(std::size_t n) {
   return (n + kBeadBlock - 1) / kBeadBlock;
 }
 
-/// Runs body(b, begin, end) for every block of beads. Every parallel pass of a step goes through
-/// here with a static partition, so a block's beads, and the candidates whose i they are, stay
-/// with the same thread from pass to pass and step to step: the data one pass writes is then
-/// mostly read by the same core in the next, not pulled across from the other one. Measured on
-/// the 4100-bead bench at 2 threads: 2.5e7 particle-steps/s, against 1.7e7 to 2.1e7 with TBB's
-/// default (auto) partitioner and with its affinity_partitioner.
+/// Runs body(b, begin, end) for every block of beads, with the threads' share of the blocks
+/// chosen by `schedule` (dem/block_schedule.hpp). Each parallel pass keeps its own schedule.
 template <class F>
-void for_each_block(std::size_t n, const tbb::static_partitioner& partitioner, F&& body) {
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, block_count(n), 1),
-      [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t b = r.begin(); b != r.end(); ++b)
-          body(b, b * kBeadBlock, std::min(n, (b + 1) * kBeadBlock));
-      },
-      partitioner);
+void for_each_block(std::size_t n, int threads, BlockSchedule& schedule, F&& body) {
+  schedule.run(block_count(n), threads,
+               [&](std::size_t b) { body(b, b * kBeadBlock, std::min(n, (b + 1) * kBeadBlock)); });
 }
 
 /// A bead touching a wall (a minority of beads): kept out of line so that the bead pass around
@@ -214,17 +204,18 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     for (int w = 0; w < 2; ++w) advance_wall(s.walls[w], s.time, dt);
     if (!drifted) {
       ScopedTimer timer(timing_, timers_.integrate);
-      for_each_block(n, partitioner_, [&](std::size_t b, std::size_t begin, std::size_t end) {
-        DisplacementMax max;
-        for (std::size_t k = begin; k < end; ++k) {
-          half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
-                              p.torque[k], p.inv_mass[k], p.inv_inertia[k], dt);
-          pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k],
-                         p.radius[k]);
-          max.add(p.position[k], position_at_candidates_[k]);
-        }
-        block_max_candidate_displacement_sq_[b] = max.candidates;
-      });
+      for_each_block(
+          n, threads_, drift_schedule_, [&](std::size_t b, std::size_t begin, std::size_t end) {
+            DisplacementMax max;
+            for (std::size_t k = begin; k < end; ++k) {
+              half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
+                                  p.torque[k], p.inv_mass[k], p.inv_inertia[k], dt);
+              pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k],
+                             p.radius[k]);
+              max.add(p.position[k], position_at_candidates_[k]);
+            }
+            block_max_candidate_displacement_sq_[b] = max.candidates;
+          });
     }
     const Real moved = std::sqrt(*std::max_element(block_max_candidate_displacement_sq_.begin(),
                                                    block_max_candidate_displacement_sq_.end())) +
@@ -275,11 +266,12 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
       if (bead >= n) return lanes.padded_size();
       return std::size_t(cand.first_of[bead]) / CandidateLanes::kLanes * CandidateLanes::kLanes;
     };
-    for_each_block(n, partitioner_, [&](std::size_t, std::size_t begin, std::size_t end) {
-      if (pair_range<Model>(c, dt, overlap_limit, view, lanes, group_start(begin),
-                            group_start(end)))
-        fault_.store(true, std::memory_order_relaxed);
-    });
+    for_each_block(n, threads_, pair_schedule_,
+                   [&](std::size_t, std::size_t begin, std::size_t end) {
+                     if (pair_range<Model>(c, dt, overlap_limit, view, lanes, group_start(begin),
+                                           group_start(end)))
+                       fault_.store(true, std::memory_order_relaxed);
+                   });
   }
 
   // A fault of the pair pass is reported on the state it was found in: no drift.
@@ -287,80 +279,82 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   ScopedTimer timer(timing_, timers_.bead_pass);
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
-  for_each_block(n, partitioner_, [&](std::size_t b, std::size_t begin, std::size_t end) {
-    Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
-    Index wall_contacts[2] = {0, 0};
-    DisplacementMax max;
-    for (std::size_t k = begin; k < end; ++k) {
-      const CandidateLanes& l = cand.lanes;
-      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-      for (Index e = cand.first_of[k]; e < cand.first_of[k + 1]; ++e) {
-        f += Vec3(l.force_x[e], l.force_y[e], l.force_z[e]);
-        t += Vec3(l.torque_i_x[e], l.torque_i_y[e], l.torque_i_z[e]);
-      }
-      // j sides by subtraction: an open candidate's stored +0 changes no bit.
-      for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
-        const JSideResult& js = l.j_side[e];
-        f -= Vec3(js.force[0], js.force[1], js.force[2]);
-        t -= Vec3(js.torque[0], js.torque[1], js.torque[2]);
-      }
-      // The bead's state is worked on in registers and stored once: reloading a vector just
-      // written component by component stalls on store forwarding (perf put 11 % of the pass's
-      // samples on one such load).
-      Vec3 x = p.position[k], v = p.velocity[k], w = p.angular_velocity[k];
-      const Real r = p.radius[k];
-      bool wall_fault = false;
-      for (int side = 0; side < 2; ++side) {
-        const Real n_y = inward_normal_y(side);
-        const Real overlap = r - n_y * (x.y() - s.walls[side].y);
-        Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
-        if (overlap > 0) {
-          // Copies, so that v and w themselves never have their address taken and can stay in
-          // registers.
-          const Vec3 v_rel = v - wall_velocity[side], spin = w;
-          const ContactResult res =
-              wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap, r, v_rel, spin, xi);
-          f += res.force;
-          t += res.torque_i;
-          wall_force[side] -= res.force;
-          ++wall_contacts[side];
-          s.wall_contacts.status[side][k] = res.status;
-          if (overlap > overlap_limit * r) wall_fault = true;
-        } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
-          // Most beads are away from the walls: write only on the transition to open (an open
-          // contact's history is already zero).
-          if constexpr (Model::has_friction) xi.setZero();
-          s.wall_contacts.status[side][k] = ContactStatus::open;
-        }
-      }
-      f += air_damping_force(c.air_damping, v);
-      f += p.mass[k] * s.settings.gravity;
-      p.force[k] = f;
-      p.torque[k] = t;
-      const Real inv_mass = p.inv_mass[k], inv_inertia = p.inv_inertia[k];
-      if (second_half_kick) half_kick(v, w, f, t, inv_mass, inv_inertia, dt);
-      // One test for nine values: a sum is finite only if every term is (an overflow of the sum
-      // would need magnitudes near 1e308, far outside any physical state).
-      const bool finite = std::isfinite(x.sum() + v.sum() + w.sum());
-      const bool bead_fault =
-          wall_fault || !finite || x.y() < s.walls[0].y || x.y() > s.walls[1].y;
-      if (bead_fault) fault_.store(true, std::memory_order_relaxed);
-      // A faulty bead keeps the state its fault was found in, for the error report.
-      if (drift_next && !bead_fault) {
-        half_kick_and_drift(x, v, w, f, t, inv_mass, inv_inertia, dt);
-        pack_pair_bead(pair_beads_[k], x, v, w, r);
-        max.add(x, position_at_candidates_[k]);
-      }
-      p.position[k] = x;
-      p.velocity[k] = v;
-      p.angular_velocity[k] = w;
-    }
-    if (drift_next) block_max_candidate_displacement_sq_[b] = max.candidates;
-    for (int side = 0; side < 2; ++side) {
-      block_wall_force_[side][b] = wall_force[side];
-      block_wall_contacts_[side][b] = wall_contacts[side];
-    }
-  });
+  for_each_block(n, threads_, bead_schedule_,
+                 [&](std::size_t b, std::size_t begin, std::size_t end) {
+                   Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
+                   Index wall_contacts[2] = {0, 0};
+                   DisplacementMax max;
+                   for (std::size_t k = begin; k < end; ++k) {
+                     const CandidateLanes& l = cand.lanes;
+                     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+                     for (Index e = cand.first_of[k]; e < cand.first_of[k + 1]; ++e) {
+                       f += Vec3(l.force_x[e], l.force_y[e], l.force_z[e]);
+                       t += Vec3(l.torque_i_x[e], l.torque_i_y[e], l.torque_i_z[e]);
+                     }
+                     // j sides by subtraction: an open candidate's stored +0 changes no bit.
+                     for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
+                       const JSideResult& js = l.j_side[e];
+                       f -= Vec3(js.force[0], js.force[1], js.force[2]);
+                       t -= Vec3(js.torque[0], js.torque[1], js.torque[2]);
+                     }
+                     // The bead's state is worked on in registers and stored once: reloading a
+                     // vector just written component by component stalls on store forwarding (perf
+                     // put 11 % of the pass's samples on one such load).
+                     Vec3 x = p.position[k], v = p.velocity[k], w = p.angular_velocity[k];
+                     const Real r = p.radius[k];
+                     bool wall_fault = false;
+                     for (int side = 0; side < 2; ++side) {
+                       const Real n_y = inward_normal_y(side);
+                       const Real overlap = r - n_y * (x.y() - s.walls[side].y);
+                       Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
+                       if (overlap > 0) {
+                         // Copies, so that v and w themselves never have their address taken and
+                         // can stay in registers.
+                         const Vec3 v_rel = v - wall_velocity[side], spin = w;
+                         const ContactResult res = wall_contact<Model>(
+                             c, wall_coefficients_[k], dt, n_y, overlap, r, v_rel, spin, xi);
+                         f += res.force;
+                         t += res.torque_i;
+                         wall_force[side] -= res.force;
+                         ++wall_contacts[side];
+                         s.wall_contacts.status[side][k] = res.status;
+                         if (overlap > overlap_limit * r) wall_fault = true;
+                       } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
+                         // Most beads are away from the walls: write only on the transition to open
+                         // (an open contact's history is already zero).
+                         if constexpr (Model::has_friction) xi.setZero();
+                         s.wall_contacts.status[side][k] = ContactStatus::open;
+                       }
+                     }
+                     f += air_damping_force(c.air_damping, v);
+                     f += p.mass[k] * s.settings.gravity;
+                     p.force[k] = f;
+                     p.torque[k] = t;
+                     const Real inv_mass = p.inv_mass[k], inv_inertia = p.inv_inertia[k];
+                     if (second_half_kick) half_kick(v, w, f, t, inv_mass, inv_inertia, dt);
+                     // One test for nine values: a sum is finite only if every term is (an overflow
+                     // of the sum would need magnitudes near 1e308, far outside any physical
+                     // state).
+                     const bool finite = std::isfinite(x.sum() + v.sum() + w.sum());
+                     const bool bead_fault =
+                         wall_fault || !finite || x.y() < s.walls[0].y || x.y() > s.walls[1].y;
+                     if (bead_fault) fault_.store(true, std::memory_order_relaxed);
+                     // A faulty bead keeps the state its fault was found in, for the error report.
+                     if (drift_next && !bead_fault) {
+                       half_kick_and_drift(x, v, w, f, t, inv_mass, inv_inertia, dt);
+                       pack_pair_bead(pair_beads_[k], x, v, w, r);
+                       max.add(x, position_at_candidates_[k]);
+                     }
+                     p.position[k] = x;
+                     p.velocity[k] = v;
+                     p.angular_velocity[k] = w;
+                   }
+                   if (drift_next) block_max_candidate_displacement_sq_[b] = max.candidates;
+                   for (int side = 0; side < 2; ++side) {
+                     block_wall_force_[side][b] = wall_force[side];
+                     block_wall_contacts_[side][b] = wall_contacts[side];
+                   }
+                 });
   for (int side = 0; side < 2; ++side) {
     Vec3 total = Vec3::Zero();
     Index contacts = 0;

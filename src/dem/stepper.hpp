@@ -1,13 +1,13 @@
 #pragma once
 // The shared DEM stepper: every protocol advances its DemState through this one class.
 
-#include <oneapi/tbb/partitioner.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include <atomic>
 #include <cstdint>
 #include <vector>
 
+#include "dem/block_schedule.hpp"
 #include "dem/material.hpp"
 #include "dem/simd/pair_kernel.hpp"
 #include "dem/state/dem_state.hpp"
@@ -60,7 +60,8 @@ class Stepper {
   DemState& state_;
   int threads_;
   tbb::task_arena arena_;
-  tbb::static_partitioner partitioner_;  // shared by every parallel pass, see stepper.cpp
+  // Which thread takes which blocks, one schedule per parallel pass (block_schedule.hpp).
+  BlockSchedule drift_schedule_, pair_schedule_, bead_schedule_;
   bool timing_ = false;
   StepperTimers timers_;
   ContactConstants constants_;

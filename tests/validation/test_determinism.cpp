@@ -14,7 +14,7 @@
 namespace gs::validation {
 namespace {
 
-constexpr int kSide = 10, kLayers = 14;  // 1400 beads: 3 bead blocks of 512, > 2048 pairs
+constexpr int kSide = 10, kLayers = 14;  // 1400 beads: 11 bead blocks of 128, > 2048 pairs
 constexpr double kRadius = 3e-4, kSpacing = 5.98e-4;  // lattice neighbours overlap by 2 um
 
 /// A jittered simple-cubic lattice of touching beads with random velocities and spins, between
@@ -50,10 +50,16 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-TEST(Determinism, OneAndTwoThreadsGiveIdenticalBytes) {
-  dem::DemState one = dense_scene(), two = dense_scene();
+TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalBytes) {
+  dem::DemState one = dense_scene(), two = dense_scene(), three = dense_scene();
   dem::Stepper(one, 1).run(1500);
   dem::Stepper(two, 2).run(1500);
+  // Three threads on two cores: uneven runs of blocks, whose boundaries the schedule moves.
+  dem::Stepper(three, 3).run(1500);
+  EXPECT_TRUE(same_bytes(one.particles.position, three.particles.position));
+  EXPECT_TRUE(same_bytes(one.particles.velocity, three.particles.velocity));
+  EXPECT_TRUE(same_bytes(one.particles.angular_velocity, three.particles.angular_velocity));
+  EXPECT_TRUE(same_bytes(one.pairs.tangential_displacement, three.pairs.tangential_displacement));
 
   report("determinism_beads", double(one.particles.size()));
   report("determinism_pairs", double(one.pairs.size()));

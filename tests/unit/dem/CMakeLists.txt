@@ -1,5 +1,6 @@
 # Fast kernel tests of the DEM layer (label `unit`).
 grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
+  test_block_schedule.cpp
   test_contact_kernels.cpp
   test_motion_law.cpp
   test_neighbor_list.cpp

@@ -1,0 +1,32 @@
+#include "dem/block_schedule.hpp"
+
+#include <algorithm>
+
+namespace gs::dem {
+
+void BlockSchedule::reset(std::size_t blocks, int threads) {
+  split_.resize(std::size_t(threads) + 1);
+  for (int t = 0; t <= threads; ++t) split_[t] = blocks * std::size_t(t) / std::size_t(threads);
+  busy_.assign(std::size_t(threads), 0.0);
+  calls_ = 0;
+}
+
+void BlockSchedule::rebalance() {
+  const std::size_t runs = busy_.size();
+  for (std::size_t k = 1; k < runs; ++k) {
+    const std::size_t left = split_[k] - split_[k - 1], right = split_[k + 1] - split_[k];
+    const double t_left = busy_[k - 1], t_right = busy_[k];
+    // A moved block costs what a block of the run that takes it costs now.
+    if (t_left > t_right && left > 1 && right > 0) {
+      const double moved = t_right / double(right);
+      if (std::max(t_left - t_left / double(left), t_right + moved) < t_left) --split_[k];
+    } else if (t_right > t_left && right > 1 && left > 0) {
+      const double moved = t_left / double(left);
+      if (std::max(t_right - t_right / double(right), t_left + moved) < t_right) ++split_[k];
+    }
+  }
+  std::fill(busy_.begin(), busy_.end(), 0.0);
+  calls_ = 0;
+}
+
+}  // namespace gs::dem

@@ -1,0 +1,67 @@
+#pragma once
+// Which thread runs which blocks of beads in one parallel pass of the stepper.
+//
+// Each thread takes one contiguous run of blocks, the same run from step to step, so that the
+// data one pass writes is read back by the same core in the next (TBB's own partitioners, which
+// hand blocks out anew each time, were measured 20-30 % slower on the 4100-bead bench). Equal
+// runs are not equal work, though: measured at 2 threads, the thread next to the other one's
+// beads spent up to 40 % longer in a pass, the pair pass and the bead pass being slow on
+// opposite threads (the lines of the shared boundary move between the cores), and one core of a
+// shared machine can be slower than the other for a while. So every run is timed, and every
+// kRebalanceCalls calls a boundary moves by one block towards the run that took longer, where
+// that shortens the slower of the two.
+//
+// The schedule decides only who computes a block, never what it computes or in which order
+// results are summed: a pass gives the same bits for any schedule and thread count.
+
+#include <oneapi/tbb/blocked_range.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/partitioner.h>
+
+#include <chrono>
+#include <cstddef>
+#include <vector>
+
+namespace gs::dem {
+
+class BlockSchedule {
+ public:
+  static constexpr int kRebalanceCalls = 64;
+
+  /// Calls body(b) once for every b in [0, blocks), thread run t taking the blocks
+  /// [first_block(t), first_block(t + 1)). Must run inside the caller's task arena.
+  template <class F>
+  void run(std::size_t blocks, int threads, F&& body) {
+    if (threads <= 1 || blocks <= 1) {
+      for (std::size_t b = 0; b < blocks; ++b) body(b);
+      return;
+    }
+    if (split_.size() != std::size_t(threads) + 1 || split_.back() != blocks)
+      reset(blocks, threads);
+    tbb::parallel_for(
+        tbb::blocked_range<int>(0, threads, 1),
+        [&](const tbb::blocked_range<int>& r) {
+          for (int t = r.begin(); t != r.end(); ++t) {
+            const auto start = std::chrono::steady_clock::now();
+            for (std::size_t b = split_[t]; b < split_[t + 1]; ++b) body(b);
+            busy_[t] +=
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          }
+        },
+        partitioner_);
+    if (++calls_ == kRebalanceCalls) rebalance();
+  }
+
+  std::size_t first_block(int run) const { return split_[run]; }
+
+ private:
+  void reset(std::size_t blocks, int threads);
+  void rebalance();
+
+  std::vector<std::size_t> split_;  // run t: blocks [split_[t], split_[t + 1])
+  std::vector<double> busy_;        // wall time of each run since the last rebalance [s]
+  int calls_ = 0;
+  tbb::static_partitioner partitioner_;
+};
+
+}  // namespace gs::dem
