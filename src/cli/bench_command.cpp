@@ -126,7 +126,7 @@ int run_bench(const RunOptions& o) {
   const double contacts = double(c.pair_contacts + c.wall_contacts);
   const double pss = double(o.steps) * n / seconds;
   const dem::StepperTimers& t = stepper.timers();
-  const double total = t.integrate + t.neighbor + t.pair_forces + t.bead_pass;
+  const double total = t.integrate + t.neighbor + t.forces;
   std::printf("variant=%s threads=%d beads=%.0f steps=%lld wall_s=%.4f\n", o.variant.c_str(),
               o.threads, n, static_cast<long long>(o.steps), seconds);
   std::printf(
@@ -135,11 +135,15 @@ int run_bench(const RunOptions& o) {
       contacts / n, double(c.pair_contacts) / n, c.coordination(), double(s.pairs.size()) / n,
       1000.0 * double(s.rebuild_count - rebuilds0) / o.steps,
       1000.0 * double(stepper.timers().candidate_rebuilds - thin_rebuilds0) / o.steps);
+  // The pair kernel and the bead updates run block by block in one pass; their split is the
+  // threads' summed time in the kernel over that in the pass's runs.
+  const double pair_share =
+      t.force_runs_thread > 0 ? t.pair_kernel_thread / t.force_runs_thread : 0;
   std::printf(
-      "  time share: pair forces %.1f %%, bead pass (force gather, walls, kick, next step's "
+      "  time share: pair kernel %.1f %%, bead updates (force gather, walls, kick, next step's "
       "drift) %.1f %%, separate drift (a run's first step) %.1f %%, neighbour search %.1f %%\n",
-      100 * t.pair_forces / total, 100 * t.bead_pass / total, 100 * t.integrate / total,
-      100 * t.neighbor / total);
+      100 * pair_share * t.forces / total, 100 * (1 - pair_share) * t.forces / total,
+      100 * t.integrate / total, 100 * t.neighbor / total);
   std::printf("  ns per contact-update %.2f, ns per neighbour pair %.2f\n",
               1e9 * seconds / (double(o.steps) * contacts),
               1e9 * seconds / (double(o.steps) * double(s.pairs.size())));

@@ -28,12 +28,13 @@ class BlockSchedule {
  public:
   static constexpr int kRebalanceCalls = 64;
 
-  /// Calls body(b) once for every b in [0, blocks), thread run t taking the blocks
-  /// [first_block(t), first_block(t + 1)). Must run inside the caller's task arena.
+  /// Calls body(run, first, last) once for every thread run, whose blocks [first, last) cover
+  /// [0, blocks) in order of run; body(0, 0, blocks) with one thread. Must run inside the caller's
+  /// task arena.
   template <class F>
-  void run(std::size_t blocks, int threads, F&& body) {
+  void run_ranges(std::size_t blocks, int threads, F&& body) {
     if (threads <= 1 || blocks <= 1) {
-      for (std::size_t b = 0; b < blocks; ++b) body(b);
+      body(0, std::size_t(0), blocks);
       return;
     }
     if (split_.size() != std::size_t(threads) + 1 || split_.back() != blocks)
@@ -43,13 +44,21 @@ class BlockSchedule {
         [&](const tbb::blocked_range<int>& r) {
           for (int t = r.begin(); t != r.end(); ++t) {
             const auto start = std::chrono::steady_clock::now();
-            for (std::size_t b = split_[t]; b < split_[t + 1]; ++b) body(b);
+            body(t, split_[t], split_[t + 1]);
             busy_[t] +=
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           }
         },
         partitioner_);
     if (++calls_ == kRebalanceCalls) rebalance();
+  }
+
+  /// Calls body(b) once for every b in [0, blocks), each run's blocks in order.
+  template <class F>
+  void run(std::size_t blocks, int threads, F&& body) {
+    run_ranges(blocks, threads, [&](int, std::size_t first, std::size_t last) {
+      for (std::size_t b = first; b < last; ++b) body(b);
+    });
   }
 
   std::size_t first_block(int run) const { return split_[run]; }

@@ -1,8 +1,10 @@
 #include "dem/stepper.hpp"
 
+#include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/tick_count.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -62,6 +64,10 @@ struct DisplacementMax {
     candidates = std::max(candidates, sq);
   }
 };
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 class ScopedTimer {
  public:
@@ -145,6 +151,24 @@ void Stepper::rebuild_candidates() {
   }
   candidate_rounding_ = std::sqrt(rounding_sq);
   candidate_list_offset_ = std::sqrt(list_offset_sq);
+  // Block b's lane groups: from the one after the group holding the last candidate of the beads
+  // below b (a group that straddles two blocks goes to the lower one, so that a block's beads
+  // have all their i-side results once its groups are done).
+  const std::size_t n = p.size(), blocks = block_count(n);
+  const CandidateLanes& lanes = candidates_.lanes;
+  constexpr std::size_t kLanes = CandidateLanes::kLanes;
+  block_groups_.resize(blocks + 1);
+  for (std::size_t b = 0; b < blocks; ++b)
+    block_groups_[b] =
+        (std::size_t(candidates_.first_of[b * kBeadBlock]) + kLanes - 1) / kLanes * kLanes;
+  block_groups_[blocks] = lanes.padded_size();
+  reach_before_.assign(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::size_t reach = b + 1;  // a block always reads its own beads
+    for (std::size_t t = block_groups_[b]; t < block_groups_[b + 1]; ++t)
+      reach = std::max(reach, std::size_t(std::max(lanes.i[t], lanes.j[t])) / kBeadBlock + 1);
+    reach_before_[b + 1] = std::max(reach_before_[b], reach);
+  }
   ++timers_.candidate_rebuilds;
 }
 
@@ -254,107 +278,135 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   const Real dt = s.settings.dt;
   const Real overlap_limit = s.settings.overlap_limit;
 
-  // Pair pass, parallel over candidates: each candidate (i, j > i) stores its force and torques
-  // (dem/simd/pair_kernel.hpp); the bead pass sums them per bead in a fixed order.
-  {
-    ScopedTimer timer(timing_, timers_.pair_forces);
-    CandidateLanes& lanes = cand.lanes;
-    const PairParticles view{pair_beads_.data()};
-    // Block b's candidates are the lane groups from the one holding bead b*kBeadBlock's first
-    // candidate: disjoint, lane-aligned ranges that follow the bead blocks.
-    const auto group_start = [&](std::size_t bead) {
-      if (bead >= n) return lanes.padded_size();
-      return std::size_t(cand.first_of[bead]) / CandidateLanes::kLanes * CandidateLanes::kLanes;
-    };
-    for_each_block(n, threads_, pair_schedule_,
-                   [&](std::size_t, std::size_t begin, std::size_t end) {
-                     if (pair_range<Model>(c, dt, overlap_limit, view, lanes, group_start(begin),
-                                           group_start(end)))
-                       fault_.store(true, std::memory_order_relaxed);
-                   });
-  }
-
-  // A fault of the pair pass is reported on the state it was found in: no drift.
-  if (fault_.load(std::memory_order_relaxed)) drift_next = false;
-  ScopedTimer timer(timing_, timers_.bead_pass);
+  // One pass over the blocks of beads, each thread over its run of blocks in order: block b's
+  // lane groups of candidates (i in b, j > i) go through the pair kernel, which stores each
+  // candidate's force and torques (dem/simd/pair_kernel.hpp), then block b's beads sum theirs in
+  // a fixed order, touch the walls, take their kicks and drift. Doing both while the block's
+  // results and beads are in cache, rather than as two passes over everything, was measured
+  // +5 % at 1 thread. It is safe because a candidate never reads a bead below its block: once
+  // the pair kernel has passed block b, nothing in the run reads b's beads again. Only the first
+  // blocks of a run whose beads the previous runs read (their j partners) must wait: those are
+  // finished after all runs, when every candidate is done (the "deferred" blocks).
+  CandidateLanes& lanes = cand.lanes;
+  const PairParticles view{pair_beads_.data()};
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
-  for_each_block(n, threads_, bead_schedule_,
-                 [&](std::size_t b, std::size_t begin, std::size_t end) {
-                   Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
-                   Index wall_contacts[2] = {0, 0};
-                   DisplacementMax max;
-                   for (std::size_t k = begin; k < end; ++k) {
-                     const CandidateLanes& l = cand.lanes;
-                     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-                     for (Index e = cand.first_of[k]; e < cand.first_of[k + 1]; ++e) {
-                       f += Vec3(l.force_x[e], l.force_y[e], l.force_z[e]);
-                       t += Vec3(l.torque_i_x[e], l.torque_i_y[e], l.torque_i_z[e]);
-                     }
-                     // j sides by subtraction: an open candidate's stored +0 changes no bit.
-                     for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
-                       const JSideResult& js = l.j_side[e];
-                       f -= Vec3(js.force[0], js.force[1], js.force[2]);
-                       t -= Vec3(js.torque[0], js.torque[1], js.torque[2]);
-                     }
-                     // The bead's state is worked on in registers and stored once: reloading a
-                     // vector just written component by component stalls on store forwarding (perf
-                     // put 11 % of the pass's samples on one such load).
-                     Vec3 x = p.position[k], v = p.velocity[k], w = p.angular_velocity[k];
-                     const Real r = p.radius[k];
-                     bool wall_fault = false;
-                     for (int side = 0; side < 2; ++side) {
-                       const Real n_y = inward_normal_y(side);
-                       const Real overlap = r - n_y * (x.y() - s.walls[side].y);
-                       Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
-                       if (overlap > 0) {
-                         // Copies, so that v and w themselves never have their address taken and
-                         // can stay in registers.
-                         const Vec3 v_rel = v - wall_velocity[side], spin = w;
-                         const ContactResult res = wall_contact<Model>(
-                             c, wall_coefficients_[k], dt, n_y, overlap, r, v_rel, spin, xi);
-                         f += res.force;
-                         t += res.torque_i;
-                         wall_force[side] -= res.force;
-                         ++wall_contacts[side];
-                         s.wall_contacts.status[side][k] = res.status;
-                         if (overlap > overlap_limit * r) wall_fault = true;
-                       } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
-                         // Most beads are away from the walls: write only on the transition to open
-                         // (an open contact's history is already zero).
-                         if constexpr (Model::has_friction) xi.setZero();
-                         s.wall_contacts.status[side][k] = ContactStatus::open;
-                       }
-                     }
-                     f += air_damping_force(c.air_damping, v);
-                     f += p.mass[k] * s.settings.gravity;
-                     p.force[k] = f;
-                     p.torque[k] = t;
-                     const Real inv_mass = p.inv_mass[k], inv_inertia = p.inv_inertia[k];
-                     if (second_half_kick) half_kick(v, w, f, t, inv_mass, inv_inertia, dt);
-                     // One test for nine values: a sum is finite only if every term is (an overflow
-                     // of the sum would need magnitudes near 1e308, far outside any physical
-                     // state).
-                     const bool finite = std::isfinite(x.sum() + v.sum() + w.sum());
-                     const bool bead_fault =
-                         wall_fault || !finite || x.y() < s.walls[0].y || x.y() > s.walls[1].y;
-                     if (bead_fault) fault_.store(true, std::memory_order_relaxed);
-                     // A faulty bead keeps the state its fault was found in, for the error report.
-                     if (drift_next && !bead_fault) {
-                       half_kick_and_drift(x, v, w, f, t, inv_mass, inv_inertia, dt);
-                       pack_pair_bead(pair_beads_[k], x, v, w, r);
-                       max.add(x, position_at_candidates_[k]);
-                     }
-                     p.position[k] = x;
-                     p.velocity[k] = v;
-                     p.angular_velocity[k] = w;
-                   }
-                   if (drift_next) block_max_candidate_displacement_sq_[b] = max.candidates;
-                   for (int side = 0; side < 2; ++side) {
-                     block_wall_force_[side][b] = wall_force[side];
-                     block_wall_contacts_[side][b] = wall_contacts[side];
-                   }
-                 });
+  const auto pair_block = [&](std::size_t b) {
+    return pair_range<Model>(c, dt, overlap_limit, view, lanes, block_groups_[b],
+                             block_groups_[b + 1]);
+  };
+  const auto bead_block = [&](std::size_t b, bool drift) {
+    const std::size_t begin = b * kBeadBlock, end = std::min(n, begin + kBeadBlock);
+    Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
+    Index wall_contacts[2] = {0, 0};
+    DisplacementMax max;
+    for (std::size_t k = begin; k < end; ++k) {
+      const CandidateLanes& l = cand.lanes;
+      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      for (Index e = cand.first_of[k]; e < cand.first_of[k + 1]; ++e) {
+        f += Vec3(l.force_x[e], l.force_y[e], l.force_z[e]);
+        t += Vec3(l.torque_i_x[e], l.torque_i_y[e], l.torque_i_z[e]);
+      }
+      // j sides by subtraction: an open candidate's stored +0 changes no bit.
+      for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
+        const JSideResult& js = l.j_side[e];
+        f -= Vec3(js.force[0], js.force[1], js.force[2]);
+        t -= Vec3(js.torque[0], js.torque[1], js.torque[2]);
+      }
+      // The bead's state is worked on in registers and stored once: reloading a
+      // vector just written component by component stalls on store forwarding (perf
+      // put 11 % of the pass's samples on one such load).
+      Vec3 x = p.position[k], v = p.velocity[k], w = p.angular_velocity[k];
+      const Real r = p.radius[k];
+      bool wall_fault = false;
+      for (int side = 0; side < 2; ++side) {
+        const Real n_y = inward_normal_y(side);
+        const Real overlap = r - n_y * (x.y() - s.walls[side].y);
+        Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
+        if (overlap > 0) {
+          // Copies, so that v and w themselves never have their address taken and
+          // can stay in registers.
+          const Vec3 v_rel = v - wall_velocity[side], spin = w;
+          const ContactResult res =
+              wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap, r, v_rel, spin, xi);
+          f += res.force;
+          t += res.torque_i;
+          wall_force[side] -= res.force;
+          ++wall_contacts[side];
+          s.wall_contacts.status[side][k] = res.status;
+          if (overlap > overlap_limit * r) wall_fault = true;
+        } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
+          // Most beads are away from the walls: write only on the transition to open
+          // (an open contact's history is already zero).
+          if constexpr (Model::has_friction) xi.setZero();
+          s.wall_contacts.status[side][k] = ContactStatus::open;
+        }
+      }
+      f += air_damping_force(c.air_damping, v);
+      f += p.mass[k] * s.settings.gravity;
+      p.force[k] = f;
+      p.torque[k] = t;
+      const Real inv_mass = p.inv_mass[k], inv_inertia = p.inv_inertia[k];
+      if (second_half_kick) half_kick(v, w, f, t, inv_mass, inv_inertia, dt);
+      // One test for nine values: a sum is finite only if every term is (an overflow
+      // of the sum would need magnitudes near 1e308, far outside any physical
+      // state).
+      const bool finite = std::isfinite(x.sum() + v.sum() + w.sum());
+      const bool bead_fault = wall_fault || !finite || x.y() < s.walls[0].y || x.y() > s.walls[1].y;
+      if (bead_fault) fault_.store(true, std::memory_order_relaxed);
+      // A faulty bead keeps the state its fault was found in, for the error report.
+      if (drift && !bead_fault) {
+        half_kick_and_drift(x, v, w, f, t, inv_mass, inv_inertia, dt);
+        pack_pair_bead(pair_beads_[k], x, v, w, r);
+        max.add(x, position_at_candidates_[k]);
+      }
+      p.position[k] = x;
+      p.velocity[k] = v;
+      p.angular_velocity[k] = w;
+    }
+    if (drift) block_max_candidate_displacement_sq_[b] = max.candidates;
+    for (int side = 0; side < 2; ++side) {
+      block_wall_force_[side][b] = wall_force[side];
+      block_wall_contacts_[side][b] = wall_contacts[side];
+    }
+  };
+  const std::size_t blocks = block_count(n);
+  deferred_.assign(std::size_t(threads_), Deferred{});
+  run_times_.assign(std::size_t(threads_), RunTimes{});
+  {
+    ScopedTimer timer(timing_, timers_.forces);
+    force_schedule_.run_ranges(blocks, threads_, [&](int run, std::size_t first, std::size_t last) {
+      // Blocks [first, wait) hold beads that runs before this one read.
+      const std::size_t wait = std::min(last, std::max(first, reach_before_[first]));
+      deferred_[std::size_t(run)] = Deferred{first, wait};
+      bool drift = drift_next;
+      RunTimes& times = run_times_[std::size_t(run)];
+      const auto run_start = std::chrono::steady_clock::now();
+      for (std::size_t b = first; b < last; ++b) {
+        const auto pair_start = std::chrono::steady_clock::now();
+        const bool pair_fault = pair_block(b);
+        if (timing_) times.pair += seconds_since(pair_start);
+        if (pair_fault) fault_.store(true, std::memory_order_relaxed);
+        // A fault of the pair kernel is reported on the state it was found in: no more drift in
+        // this run (blocks already drifted stay so).
+        if (fault_.load(std::memory_order_relaxed)) drift = false;
+        if (b >= wait) bead_block(b, drift);
+      }
+      if (timing_) times.total += seconds_since(run_start);
+    });
+    const bool drift = drift_next && !fault_.load(std::memory_order_relaxed);
+    std::vector<std::size_t> waiting;
+    for (const Deferred& d : deferred_)
+      for (std::size_t b = d.first; b < d.last; ++b) waiting.push_back(b);
+    if (!waiting.empty())
+      tbb::parallel_for(std::size_t(0), waiting.size(),
+                        [&](std::size_t q) { bead_block(waiting[q], drift); });
+  }
+  if (timing_)
+    for (const RunTimes& r : run_times_) {
+      timers_.pair_kernel_thread += r.pair;
+      timers_.force_runs_thread += r.total;
+    }
   for (int side = 0; side < 2; ++side) {
     Vec3 total = Vec3::Zero();
     Index contacts = 0;

@@ -16,7 +16,11 @@ namespace gs::dem {
 
 /// Wall-clock split of the stepper's work, accumulated over its lifetime [s].
 struct StepperTimers {
-  double integrate = 0, neighbor = 0, pair_forces = 0, bead_pass = 0;
+  /// forces: the pass of pair kernel and bead updates (walls, kicks, the next step's drift).
+  double integrate = 0, neighbor = 0, forces = 0;
+  /// Summed over the threads: time in the pair kernel, and in the runs of the force pass that
+  /// contain it (their ratio is the pair kernel's share of that pass) [s].
+  double pair_kernel_thread = 0, force_runs_thread = 0;
   std::int64_t candidate_rebuilds = 0;
 };
 
@@ -61,7 +65,19 @@ class Stepper {
   int threads_;
   tbb::task_arena arena_;
   // Which thread takes which blocks, one schedule per parallel pass (block_schedule.hpp).
-  BlockSchedule drift_schedule_, pair_schedule_, bead_schedule_;
+  BlockSchedule drift_schedule_, force_schedule_;
+  /// Per bead block b: its candidates' lane groups start at block_groups_[b] (size blocks + 1),
+  /// and reach_before_[b] is one past the highest block whose beads the candidates of blocks
+  /// below b read (see compute_forces).
+  std::vector<std::size_t> block_groups_, reach_before_;
+  struct Deferred {
+    std::size_t first = 0, last = 0;  // blocks of a run finished after all runs
+  };
+  std::vector<Deferred> deferred_;  // per thread run
+  struct RunTimes {
+    double pair = 0, total = 0;  // [s], only with timing on
+  };
+  std::vector<RunTimes> run_times_;  // per thread run
   bool timing_ = false;
   StepperTimers timers_;
   ContactConstants constants_;
