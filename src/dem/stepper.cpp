@@ -129,8 +129,18 @@ void Stepper::refresh_pair_beads() {
   const Particles& p = state_.particles;
   pair_beads_.resize(p.size());
   for (std::size_t k = 0; k < p.size(); ++k)
-    pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k],
-                   p.radius[k]);
+    pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k], p.radius[k],
+                   p.inv_mass[k], p.inv_inertia[k]);
+}
+
+void Stepper::store_bead_state() {
+  Particles& p = state_.particles;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const PairBead& b = pair_beads_[k];
+    p.position[k] = Vec3(b.position);
+    p.velocity[k] = Vec3(b.velocity);
+    p.angular_velocity[k] = Vec3(b.angular_velocity);
+  }
 }
 
 void Stepper::rebuild_candidates() {
@@ -235,7 +245,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
               half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
                                   p.torque[k], p.inv_mass[k], p.inv_inertia[k], dt);
               pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k],
-                             p.radius[k]);
+                             p.radius[k], p.inv_mass[k], p.inv_inertia[k]);
               max.add(p.position[k], position_at_candidates_[k]);
             }
             block_max_candidate_displacement_sq_[b] = max.candidates;
@@ -247,12 +257,14 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     if (moved + candidate_list_offset_ > half_skin) {
       ScopedTimer timer(timing_, timers_.neighbor);
       store_pair_history();
+      store_bead_state();
       build_neighbor_list(s);  // wraps x and z into the box: the records follow
       refresh_pair_beads();
       rebuild_candidates();
     } else if (moved > half_margin) {
       ScopedTimer timer(timing_, timers_.neighbor);
       store_pair_history();
+      store_bead_state();
       rebuild_candidates();
     }
     // A stop request seen here ends the run after this step; one seen later waits a step.
@@ -265,6 +277,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     drifted = drift_next;
   }
   store_pair_history();
+  store_bead_state();
   return done;
 }
 
@@ -295,6 +308,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
     return pair_range<Model>(c, dt, overlap_limit, view, lanes, block_groups_[b],
                              block_groups_[b + 1]);
   };
+  const bool gravity = s.settings.gravity != Vec3::Zero();
   const auto bead_block = [&](std::size_t b, bool drift) {
     const std::size_t begin = b * kBeadBlock, end = std::min(n, begin + kBeadBlock);
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
@@ -313,11 +327,12 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
         f -= Vec3(js.force[0], js.force[1], js.force[2]);
         t -= Vec3(js.torque[0], js.torque[1], js.torque[2]);
       }
-      // The bead's state is worked on in registers and stored once: reloading a
-      // vector just written component by component stalls on store forwarding (perf
-      // put 11 % of the pass's samples on one such load).
-      Vec3 x = p.position[k], v = p.velocity[k], w = p.angular_velocity[k];
-      const Real r = p.radius[k];
+      // The bead's state is worked on in registers and stored once: reloading a vector just
+      // written component by component stalls on store forwarding (perf put 11 % of the
+      // pass's samples on one such load). During a run it lives in the bead's record.
+      PairBead& bead = pair_beads_[k];
+      Vec3 x(bead.position), v(bead.velocity), w(bead.angular_velocity);
+      const Real r = bead.radius, inv_mass = bead.inv_mass, inv_inertia = bead.inv_inertia;
       bool wall_fault = false;
       for (int side = 0; side < 2; ++side) {
         const Real n_y = inward_normal_y(side);
@@ -343,10 +358,8 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
         }
       }
       f += air_damping_force(c.air_damping, v);
-      f += p.mass[k] * s.settings.gravity;
-      p.force[k] = f;
-      p.torque[k] = t;
-      const Real inv_mass = p.inv_mass[k], inv_inertia = p.inv_inertia[k];
+      // Adding a zero gravity force would change no bit (f is never -0).
+      if (gravity) f += p.mass[k] * s.settings.gravity;
       if (second_half_kick) half_kick(v, w, f, t, inv_mass, inv_inertia, dt);
       // One test for nine values: a sum is finite only if every term is (an overflow
       // of the sum would need magnitudes near 1e308, far outside any physical
@@ -354,15 +367,18 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
       const bool finite = std::isfinite(x.sum() + v.sum() + w.sum());
       const bool bead_fault = wall_fault || !finite || x.y() < s.walls[0].y || x.y() > s.walls[1].y;
       if (bead_fault) fault_.store(true, std::memory_order_relaxed);
+      // Only a run's last step needs them (the next run's first kick, observables), and an
+      // error report.
+      if (!drift || bead_fault) {
+        p.force[k] = f;
+        p.torque[k] = t;
+      }
       // A faulty bead keeps the state its fault was found in, for the error report.
       if (drift && !bead_fault) {
         half_kick_and_drift(x, v, w, f, t, inv_mass, inv_inertia, dt);
-        pack_pair_bead(pair_beads_[k], x, v, w, r);
         max.add(x, position_at_candidates_[k]);
       }
-      p.position[k] = x;
-      p.velocity[k] = v;
-      p.angular_velocity[k] = w;
+      pack_pair_bead(bead, x, v, w, r, inv_mass, inv_inertia);
     }
     if (drift) block_max_candidate_displacement_sq_[b] = max.candidates;
     for (int side = 0; side < 2; ++side) {
@@ -419,6 +435,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   }
   if (fault_.exchange(false)) {
     store_pair_history();
+    store_bead_state();
     raise_numerical_error();
   }
 }

@@ -57,6 +57,8 @@ class Stepper {
   void prepare();
   void rebuild_candidates();
   void refresh_pair_beads();  // pair_beads_ from the state
+  /// Positions, velocities and spins back from pair_beads_, which hold them during a run.
+  void store_bead_state();
   /// Copies the candidates' working history and status back to state_.pairs (see contacts.hpp).
   void store_pair_history();
   void raise_numerical_error() const;
@@ -81,8 +83,10 @@ class Stepper {
   bool timing_ = false;
   StepperTimers timers_;
   ContactConstants constants_;
-  ContactCandidates candidates_;               // derived from state_.pairs, see contacts.hpp
-  std::vector<PairBead> pair_beads_;           // what the pair pass reads (pair_kernel.hpp)
+  ContactCandidates candidates_;  // derived from state_.pairs, see contacts.hpp
+  // The beads' positions, velocities and spins during a run (the pair pass reads them here, see
+  // pair_kernel.hpp); state_.particles has them at every return, list build and error.
+  std::vector<PairBead> pair_beads_;
   std::vector<Vec3f> position_at_candidates_;  // positions when candidates_ was built, rounded
   Real candidate_rounding_ = 0;                // max |x - float(x)| over those positions [m]
   Real candidate_list_offset_ = 0;  // max distance from them to state_.position_at_build [m]

@@ -43,24 +43,27 @@
 
 namespace gs::dem {
 
-/// Read-only particle fields the pair pass needs; vectors are xyz-interleaved (Eigen Vec3 arrays).
 /// What the pair pass reads of one bead, in one record of three aligned 32-byte rows, so that a
 /// candidate's two beads are six vector loads (transposed across the four lanes) instead of
-/// twenty gathers. The stepper refreshes these wherever it moves beads.
+/// twenty gathers. The pair pass ignores the fourth entry of the velocity and spin rows; the
+/// stepper keeps the bead's inverse mass and inertia there, because during a run these records
+/// are its state of the beads (dem/stepper.hpp) and its bead updates then read one record.
 struct alignas(32) PairBead {
-  Real position[3], radius;                   ///< [m]
-  Real velocity[3], unused_velocity;          ///< [m/s]
-  Real angular_velocity[3], unused_rotation;  ///< [rad/s]
+  Real position[3], radius;               ///< [m]
+  Real velocity[3], inv_mass;             ///< [m/s], [1/kg]
+  Real angular_velocity[3], inv_inertia;  ///< [rad/s], [1/(kg m^2)]
 };
 
-inline void pack_pair_bead(PairBead& b, const Vec3& x, const Vec3& v, const Vec3& w, Real r) {
+inline void pack_pair_bead(PairBead& b, const Vec3& x, const Vec3& v, const Vec3& w, Real r,
+                           Real inv_mass = 0, Real inv_inertia = 0) {
   for (int a = 0; a < 3; ++a) {
     b.position[a] = x[a];
     b.velocity[a] = v[a];
     b.angular_velocity[a] = w[a];
   }
   b.radius = r;
-  b.unused_velocity = b.unused_rotation = 0;
+  b.inv_mass = inv_mass;
+  b.inv_inertia = inv_inertia;
 }
 
 /// The beads the pair pass reads, by slot.
