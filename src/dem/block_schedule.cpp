@@ -11,20 +11,24 @@ void BlockSchedule::reset(std::size_t blocks, int threads) {
   calls_ = 0;
 }
 
-void BlockSchedule::rebalance() {
-  const std::size_t runs = busy_.size();
-  for (std::size_t k = 1; k < runs; ++k) {
-    const std::size_t left = split_[k] - split_[k - 1], right = split_[k + 1] - split_[k];
-    const double t_left = busy_[k - 1], t_right = busy_[k];
+void BlockSchedule::rebalance_split(std::vector<std::size_t>& split,
+                                    const std::vector<double>& busy) {
+  for (std::size_t k = 1; k < busy.size(); ++k) {
+    const std::size_t left = split[k] - split[k - 1], right = split[k + 1] - split[k];
+    const double t_left = busy[k - 1], t_right = busy[k];
     // A moved block costs what a block of the run that takes it costs now.
     if (t_left > t_right && left > 1 && right > 0) {
       const double moved = t_right / double(right);
-      if (std::max(t_left - t_left / double(left), t_right + moved) < t_left) --split_[k];
+      if (std::max(t_left - t_left / double(left), t_right + moved) < t_left) --split[k];
     } else if (t_right > t_left && right > 1 && left > 0) {
       const double moved = t_left / double(left);
-      if (std::max(t_right - t_right / double(right), t_left + moved) < t_right) ++split_[k];
+      if (std::max(t_right - t_right / double(right), t_left + moved) < t_right) ++split[k];
     }
   }
+}
+
+void BlockSchedule::rebalance() {
+  rebalance_split(split_, busy_);
   std::fill(busy_.begin(), busy_.end(), 0.0);
   calls_ = 0;
 }

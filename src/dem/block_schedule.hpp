@@ -63,6 +63,11 @@ class BlockSchedule {
 
   std::size_t first_block(int run) const { return split_[run]; }
 
+  /// The rule of a rebalance, on its own: run boundaries `split` (run t: [split[t], split[t+1]))
+  /// after runs that took `busy` seconds. Each boundary moves by at most one block, towards the
+  /// run that took longer, where the move is predicted to shorten the longer of the two.
+  static void rebalance_split(std::vector<std::size_t>& split, const std::vector<double>& busy);
+
  private:
   void reset(std::size_t blocks, int threads);
   void rebalance();

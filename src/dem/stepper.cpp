@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "core/error.hpp"
 #include "dem/contact/air_damping.hpp"
@@ -173,11 +174,14 @@ void Stepper::rebuild_candidates() {
         (std::size_t(candidates_.first_of[b * kBeadBlock]) + kLanes - 1) / kLanes * kLanes;
   block_groups_[blocks] = lanes.padded_size();
   reach_before_.assign(blocks + 1, 0);
+  first_reader_.resize(blocks + 1);
+  for (std::size_t q = 0; q <= blocks; ++q) first_reader_[q] = q;
   for (std::size_t b = 0; b < blocks; ++b) {
     std::size_t reach = b + 1;  // a block always reads its own beads
     for (std::size_t t = block_groups_[b]; t < block_groups_[b + 1]; ++t)
       reach = std::max(reach, std::size_t(std::max(lanes.i[t], lanes.j[t])) / kBeadBlock + 1);
     reach_before_[b + 1] = std::max(reach_before_[b], reach);
+    for (std::size_t q = b; q < reach; ++q) first_reader_[q] = std::min(first_reader_[q], b);
   }
   ++timers_.candidate_rebuilds;
 }
@@ -388,25 +392,57 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   };
   const std::size_t blocks = block_count(n);
   deferred_.assign(std::size_t(threads_), Deferred{});
+  if (!reads_done_) reads_done_ = std::make_unique<std::atomic<bool>[]>(std::size_t(threads_));
   run_times_.assign(std::size_t(threads_), RunTimes{});
   {
     ScopedTimer timer(timing_, timers_.forces);
+    for (int r = 0; r < threads_; ++r) reads_done_[std::size_t(r)].store(false);
     force_schedule_.run_ranges(blocks, threads_, [&](int run, std::size_t first, std::size_t last) {
-      // Blocks [first, wait) hold beads that runs before this one read.
-      const std::size_t wait = std::min(last, std::max(first, reach_before_[first]));
-      deferred_[std::size_t(run)] = Deferred{first, wait};
+      std::atomic<bool>& reads_done = reads_done_[std::size_t(run)];
       bool drift = drift_next;
       RunTimes& times = run_times_[std::size_t(run)];
       const auto run_start = std::chrono::steady_clock::now();
-      for (std::size_t b = first; b < last; ++b) {
+      const auto pair_step = [&](std::size_t b) {
         const auto pair_start = std::chrono::steady_clock::now();
         const bool pair_fault = pair_block(b);
         if (timing_) times.pair += seconds_since(pair_start);
         if (pair_fault) fault_.store(true, std::memory_order_relaxed);
-        // A fault of the pair kernel is reported on the state it was found in: no more drift in
-        // this run (blocks already drifted stay so).
+        // A fault of the pair kernel is reported on the state it was found in: no more drift
+        // in this run (blocks already drifted stay so).
         if (fault_.load(std::memory_order_relaxed)) drift = false;
-        if (b >= wait) bead_block(b, drift);
+      };
+      if (run == 0 && last < blocks) {
+        // The first of several runs goes down from its top block, so that its kernels that read
+        // the next run's beads come first and that run need not wait for them (below). A
+        // block's beads are updated as soon as every kernel that reads them is done.
+        const std::size_t last_reader_above = first_reader_[last];
+        if (last_reader_above >= last) reads_done.store(true, std::memory_order_release);
+        std::size_t updated = last;  // blocks [updated, last) are
+        for (std::size_t b = last; b-- > first;) {
+          pair_step(b);
+          if (b == last_reader_above) reads_done.store(true, std::memory_order_release);
+          while (updated > first && first_reader_[updated - 1] >= b) bead_block(--updated, drift);
+        }
+        deferred_[0] = Deferred{};
+      } else {
+        // Blocks [first, wait) hold beads that runs before this one read: they are updated at
+        // the end, here if those runs are done reading them by then, else after all runs.
+        const std::size_t wait = std::min(last, std::max(first, reach_before_[first]));
+        for (std::size_t b = first; b < last; ++b) {
+          pair_step(b);
+          if (b >= wait) bead_block(b, drift);
+        }
+        reads_done.store(true, std::memory_order_release);
+        bool earlier_done = true;
+        for (int r = 0; r < run && earlier_done; ++r)
+          earlier_done = reads_done_[std::size_t(r)].load(std::memory_order_acquire);
+        if (earlier_done) {
+          const bool drift_waiting = drift && !fault_.load(std::memory_order_relaxed);
+          for (std::size_t b = first; b < wait; ++b) bead_block(b, drift_waiting);
+          deferred_[std::size_t(run)] = Deferred{};
+        } else {
+          deferred_[std::size_t(run)] = Deferred{first, wait};
+        }
       }
       if (timing_) times.total += seconds_since(run_start);
     });

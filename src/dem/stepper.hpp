@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "dem/block_schedule.hpp"
@@ -72,10 +73,14 @@ class Stepper {
   /// and reach_before_[b] is one past the highest block whose beads the candidates of blocks
   /// below b read (see compute_forces).
   std::vector<std::size_t> block_groups_, reach_before_;
+  /// Per bead block q: the lowest block whose candidates read q's beads (q itself if none below).
+  std::vector<std::size_t> first_reader_;
   struct Deferred {
     std::size_t first = 0, last = 0;  // blocks of a run finished after all runs
   };
   std::vector<Deferred> deferred_;  // per thread run
+  /// Per thread run: its pair kernels that read the next runs' beads are done (this step).
+  std::unique_ptr<std::atomic<bool>[]> reads_done_;
   struct RunTimes {
     double pair = 0, total = 0;  // [s], only with timing on
   };

@@ -7,7 +7,6 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include <atomic>
-#include <chrono>
 #include <vector>
 
 namespace gs::dem {
@@ -31,29 +30,34 @@ TEST(BlockSchedule, RunsEveryBlockOnceForAnyThreadAndBlockCount) {
   }
 }
 
-TEST(BlockSchedule, BoundaryMovesTowardsTheSlowerRun) {
-  constexpr int kThreads = 2;
-  constexpr std::size_t kBlocks = 8;
-  tbb::task_arena arena(kThreads);
-  BlockSchedule schedule;
-  // Blocks 0-3 (the first run's) take 40 us each, the others nothing: rebalances move the
-  // boundary left one block at a time to the even split at block 2, and no further (from
-  // there, moving a block either way would lengthen the slower run).
-  const auto body = [](std::size_t b) {
-    if (b >= 4) return;
-    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(40);
-    while (std::chrono::steady_clock::now() < until) {
-    }
+// The rebalance rule on given run times (the timed runs themselves are at the mercy of the
+// machine's load, so the rule is tested on its own): blocks 0-3 cost 40 us each and 4-7 nothing.
+TEST(BlockSchedule, BoundaryMovesTowardsTheSlowerRunUntilEven) {
+  const auto busy_of = [](const std::vector<std::size_t>& split) {
+    std::vector<double> busy(split.size() - 1, 0.0);
+    for (std::size_t t = 0; t + 1 < split.size(); ++t)
+      for (std::size_t b = split[t]; b < split[t + 1]; ++b) busy[t] += b < 4 ? 40e-6 : 0.0;
+    return busy;
   };
-  arena.execute([&] {
-    schedule.run(kBlocks, kThreads, body);
-    EXPECT_EQ(schedule.first_block(1), 4u) << "equal runs to begin with";
-    for (int c = 1; c < 5 * BlockSchedule::kRebalanceCalls; ++c)
-      schedule.run(kBlocks, kThreads, body);
-  });
-  EXPECT_EQ(schedule.first_block(0), 0u);
-  EXPECT_EQ(schedule.first_block(1), 2u);
-  EXPECT_EQ(schedule.first_block(2), kBlocks);
+  std::vector<std::size_t> split = {0, 4, 8};
+  const std::size_t expected[] = {3, 2, 2, 2, 2};  // one block a rebalance, then the even split
+  for (std::size_t boundary : expected) {
+    BlockSchedule::rebalance_split(split, busy_of(split));
+    EXPECT_EQ(split[1], boundary);
+    EXPECT_EQ(split[0], 0u);
+    EXPECT_EQ(split[2], 8u);
+  }
+  // The other way round, and a run is never emptied.
+  split = {0, 4, 8};
+  std::vector<double> busy = {0.0, 1.0};
+  for (int k = 0; k < 6; ++k) BlockSchedule::rebalance_split(split, busy);
+  EXPECT_EQ(split[1], 7u);
+  // Equal times: nothing moves; three runs move independently.
+  split = {0, 3, 6, 9};
+  BlockSchedule::rebalance_split(split, {1.0, 1.0, 1.0});
+  EXPECT_EQ(split, (std::vector<std::size_t>{0, 3, 6, 9}));
+  BlockSchedule::rebalance_split(split, {3.0, 1.0, 1.0});
+  EXPECT_EQ(split, (std::vector<std::size_t>{0, 2, 6, 9}));
 }
 
 }  // namespace
