@@ -400,7 +400,9 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
     force_schedule_.run_ranges(blocks, threads_, [&](int run, std::size_t first, std::size_t last) {
       std::atomic<bool>& reads_done = reads_done_[std::size_t(run)];
       bool drift = drift_next;
-      RunTimes& times = run_times_[std::size_t(run)];
+      // Summed locally and stored once: the runs' records share a cache line, and a write per
+      // block from each thread would bounce it between the cores.
+      RunTimes times;
       const auto run_start = std::chrono::steady_clock::now();
       const auto pair_step = [&](std::size_t b) {
         const auto pair_start = std::chrono::steady_clock::now();
@@ -444,7 +446,10 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
           deferred_[std::size_t(run)] = Deferred{first, wait};
         }
       }
-      if (timing_) times.total += seconds_since(run_start);
+      if (timing_) {
+        times.total = seconds_since(run_start);
+        run_times_[std::size_t(run)] = times;
+      }
     });
     const bool drift = drift_next && !fault_.load(std::memory_order_relaxed);
     std::vector<std::size_t> waiting;
