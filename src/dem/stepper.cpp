@@ -88,7 +88,10 @@ class ScopedTimer {
 }  // namespace
 
 Stepper::Stepper(DemState& state, int threads)
-    : state_(state), threads_(std::max(1, threads)), arena_(threads_) {}
+    : state_(state),
+      threads_(std::max(1, threads)),
+      arena_(threads_),
+      reads_done_(std::make_unique<std::atomic<bool>[]>(std::size_t(threads_))) {}
 
 void Stepper::prepare() {
   DemState& s = state_;
@@ -173,14 +176,12 @@ void Stepper::rebuild_candidates() {
     block_groups_[b] =
         (std::size_t(candidates_.first_of[b * kBeadBlock]) + kLanes - 1) / kLanes * kLanes;
   block_groups_[blocks] = lanes.padded_size();
-  reach_before_.assign(blocks + 1, 0);
   first_reader_.resize(blocks + 1);
   for (std::size_t q = 0; q <= blocks; ++q) first_reader_[q] = q;
   for (std::size_t b = 0; b < blocks; ++b) {
     std::size_t reach = b + 1;  // a block always reads its own beads
     for (std::size_t t = block_groups_[b]; t < block_groups_[b + 1]; ++t)
       reach = std::max(reach, std::size_t(std::max(lanes.i[t], lanes.j[t])) / kBeadBlock + 1);
-    reach_before_[b + 1] = std::max(reach_before_[b], reach);
     for (std::size_t q = b; q < reach; ++q) first_reader_[q] = std::min(first_reader_[q], b);
   }
   ++timers_.candidate_rebuilds;
@@ -302,8 +303,8 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   // results and beads are in cache, rather than as two passes over everything, was measured
   // +5 % at 1 thread. It is safe because a candidate never reads a bead below its block: once
   // the pair kernel has passed block b, nothing in the run reads b's beads again. Only the first
-  // blocks of a run whose beads the previous runs read (their j partners) must wait: those are
-  // finished after all runs, when every candidate is done (the "deferred" blocks).
+  // blocks of a run whose beads earlier runs read (as j partners) must wait for those runs'
+  // kernels (see the two branches below).
   CandidateLanes& lanes = cand.lanes;
   const PairParticles view{pair_beads_.data()};
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
@@ -392,7 +393,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   };
   const std::size_t blocks = block_count(n);
   deferred_.assign(std::size_t(threads_), Deferred{});
-  if (!reads_done_) reads_done_ = std::make_unique<std::atomic<bool>[]>(std::size_t(threads_));
   run_times_.assign(std::size_t(threads_), RunTimes{});
   {
     ScopedTimer timer(timing_, timers_.forces);
@@ -405,9 +405,14 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
       RunTimes times;
       const auto run_start = std::chrono::steady_clock::now();
       const auto pair_step = [&](std::size_t b) {
-        const auto pair_start = std::chrono::steady_clock::now();
-        const bool pair_fault = pair_block(b);
-        if (timing_) times.pair += seconds_since(pair_start);
+        bool pair_fault;
+        if (timing_) {
+          const auto pair_start = std::chrono::steady_clock::now();
+          pair_fault = pair_block(b);
+          times.pair += seconds_since(pair_start);
+        } else {
+          pair_fault = pair_block(b);
+        }
         if (pair_fault) fault_.store(true, std::memory_order_relaxed);
         // A fault of the pair kernel is reported on the state it was found in: no more drift
         // in this run (blocks already drifted stay so).
@@ -427,9 +432,11 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
         }
         deferred_[0] = Deferred{};
       } else {
-        // Blocks [first, wait) hold beads that runs before this one read: they are updated at
-        // the end, here if those runs are done reading them by then, else after all runs.
-        const std::size_t wait = std::min(last, std::max(first, reach_before_[first]));
+        // Blocks [first, wait) hold beads that runs before this one read (a contiguous range: a
+        // kernel reads a contiguous range of blocks from its own up): they are updated at the
+        // end, here if those runs are done reading them by then, else after all runs.
+        std::size_t wait = first;
+        while (wait < last && first_reader_[wait] < first) ++wait;
         for (std::size_t b = first; b < last; ++b) {
           pair_step(b);
           if (b >= wait) bead_block(b, drift);

@@ -69,10 +69,8 @@ class Stepper {
   tbb::task_arena arena_;
   // Which thread takes which blocks, one schedule per parallel pass (block_schedule.hpp).
   BlockSchedule drift_schedule_, force_schedule_;
-  /// Per bead block b: its candidates' lane groups start at block_groups_[b] (size blocks + 1),
-  /// and reach_before_[b] is one past the highest block whose beads the candidates of blocks
-  /// below b read (see compute_forces).
-  std::vector<std::size_t> block_groups_, reach_before_;
+  /// Per bead block b: its candidates' lane groups start at block_groups_[b] (size blocks + 1).
+  std::vector<std::size_t> block_groups_;
   /// Per bead block q: the lowest block whose candidates read q's beads (q itself if none below).
   std::vector<std::size_t> first_reader_;
   struct Deferred {
