@@ -12,6 +12,7 @@
 #include "dem/build/random_packing.hpp"
 #include "dem/neighbor/spatial_order.hpp"
 #include "dem/observe/observables.hpp"
+#include "dem/simd/simd_level.hpp"
 #include "dem/stepper.hpp"
 #include "io/lammps_data.hpp"
 #include "io/scene_json.hpp"
@@ -98,6 +99,7 @@ struct RunOptions {
   std::int64_t warmup = 200;
   int threads = 1;
   std::string variant = "full";
+  std::string simd;  // empty: GRAINSWEEP_SIMD or the widest available
   bool cell_order = true;
 };
 
@@ -113,6 +115,7 @@ int run_bench(const RunOptions& o) {
   apply_variant(s.material, o.variant);
   if (o.cell_order) dem::sort_beads_by_cell(s);
   dem::Stepper stepper(s, o.threads);
+  if (!o.simd.empty()) stepper.set_pair_kernel_isa(dem::parse_pair_kernel_isa(o.simd, "--simd"));
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
@@ -127,8 +130,9 @@ int run_bench(const RunOptions& o) {
   const double pss = double(o.steps) * n / seconds;
   const dem::StepperTimers& t = stepper.timers();
   const double total = t.integrate + t.neighbor + t.forces;
-  std::printf("variant=%s threads=%d beads=%.0f steps=%lld wall_s=%.4f\n", o.variant.c_str(),
-              o.threads, n, static_cast<long long>(o.steps), seconds);
+  std::printf("variant=%s threads=%d pair_kernel=%s beads=%.0f steps=%lld wall_s=%.4f\n",
+              o.variant.c_str(), o.threads, dem::isa_name(stepper.pair_kernel_isa()), n,
+              static_cast<long long>(o.steps), seconds);
   std::printf(
       "  contacts per bead %.3f (bead-bead %.3f, coordination %.3f), neighbour pairs per "
       "bead %.3f, rebuilds per 1000 steps %.2f (thin list %.2f)\n",
@@ -176,6 +180,10 @@ void add_bench_command(CLI::App& app) {
   run->add_option("--variant", r->variant, "Contact model variant")
       ->check(CLI::IsMember({"full", "no-rolling", "frictionless", "no-damping"}))
       ->capture_default_str();
+  run->add_option("--simd", r->simd,
+                  "Pair kernel: auto, avx512, avx2 or scalar (default: GRAINSWEEP_SIMD, else the "
+                  "widest this CPU has; results are the same bits)")
+      ->check(CLI::IsMember({"auto", "avx512", "avx2", "scalar"}));
   run->add_flag(
       "!--file-order", r->cell_order,
       "Keep the scene's bead order (default: beads sorted by cell, as LIGGGHTS sorts atoms)");

@@ -16,6 +16,8 @@
 #include "dem/contact/contact_model.hpp"
 #include "dem/neighbor/spatial_order.hpp"
 #include "dem/simd/pair_kernel.hpp"
+#include "dem/simd/pair_kernel_avx512.hpp"
+#include "dem/simd/simd_level.hpp"
 #include "dem/stepper.hpp"
 #include "io/scene_json.hpp"
 
@@ -28,28 +30,42 @@ struct KernelOptions {
   int repetitions = 2000;
 };
 
+/// The pair pass of `isa` for Model (as the stepper chooses it).
 template <class Model>
-void time_model(const char* name, const dem::ContactConstants& c, Real dt,
-                const dem::PairParticles& beads, const dem::CandidateLanes& frozen,
+dem::PairPass pass_of(dem::PairKernelIsa isa) {
+  if (isa == dem::PairKernelIsa::avx512) return &dem::pair_range_avx512<Model>;
+#ifdef __AVX2__
+  if (isa == dem::PairKernelIsa::avx2) return &dem::pair_range_avx2<Model>;
+#endif
+  return &dem::pair_range_scalar<Model>;
+}
+
+template <class Model>
+void time_model(const char* name, dem::PairKernelIsa isa, const dem::ContactConstants& c, Real dt,
+                const std::vector<dem::PairBead>& beads, const dem::CandidateLanes& frozen,
                 std::size_t touching, int repetitions) {
   dem::CandidateLanes lanes = frozen;
   const std::size_t padded = lanes.padded_size();
+  const dem::PairKernelArgs args = dem::pair_kernel_args(c, dt, 1.0, beads.data(), lanes);
+  const dem::PairPass pass = pass_of<Model>(isa);
   double best = 1e300;
   // Best of five blocks of repetitions: the least disturbed estimate on a shared machine.
   for (int block = 0; block < 5; ++block) {
     const auto t0 = std::chrono::steady_clock::now();
     for (int r = 0; r < repetitions; ++r) {
-      lanes.xi_x = frozen.xi_x;  // the same history every time, so the slip pattern is fixed
-      lanes.xi_y = frozen.xi_y;
-      lanes.xi_z = frozen.xi_z;
-      dem::pair_range<Model>(c, dt, 1.0, beads, lanes, 0, padded);
+      // The same history every time, so the slip pattern is fixed (assign keeps the storage,
+      // so args stays valid).
+      lanes.xi_x.assign(frozen.xi_x.begin(), frozen.xi_x.end());
+      lanes.xi_y.assign(frozen.xi_y.begin(), frozen.xi_y.end());
+      lanes.xi_z.assign(frozen.xi_z.begin(), frozen.xi_z.end());
+      pass(args, 0, padded);
     }
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     best = std::min(best, s / repetitions);
   }
   // The history copy is timed too; measured alone it is below 2 % of the full model's time.
-  std::printf("  %-34s %8.2f ns per candidate  %8.2f ns per touching contact\n", name,
-              1e9 * best / double(padded), 1e9 * best / double(touching));
+  std::printf("  %-7s %-34s %8.2f ns per candidate  %8.2f ns per touching contact\n",
+              dem::isa_name(isa), name, 1e9 * best / double(padded), 1e9 * best / double(touching));
 }
 
 void run_kernel(const KernelOptions& o) {
@@ -63,7 +79,6 @@ void run_kernel(const KernelOptions& o) {
   for (std::size_t k = 0; k < beads.size(); ++k)
     dem::pack_pair_bead(beads[k], s.particles.position[k], s.particles.velocity[k],
                         s.particles.angular_velocity[k], s.particles.radius[k]);
-  const dem::PairParticles view{beads.data()};
   std::size_t touching = 0;
   for (dem::ContactStatus st : lanes.status) touching += st != dem::ContactStatus::open;
   const dem::ContactConstants c = dem::make_contact_constants(s.material);
@@ -71,18 +86,24 @@ void run_kernel(const KernelOptions& o) {
               o.scene.c_str(), lanes.padded_size(), touching, o.repetitions);
   using namespace dem;
   const Real dt = s.settings.dt;
-  time_model<ContactModel<true, true, true>>("full (friction, rolling, damping)", c, dt, view,
-                                             lanes, touching, o.repetitions);
-  time_model<ContactModel<true, false, true>>("no rolling", c, dt, view, lanes, touching,
-                                              o.repetitions);
-  time_model<ContactModel<true, true, false>>("no damping", c, dt, view, lanes, touching,
-                                              o.repetitions);
-  time_model<ContactModel<false, true, true>>("frictionless (rolling, damping)", c, dt, view, lanes,
-                                              touching, o.repetitions);
-  time_model<ContactModel<false, false, true>>("frictionless, no rolling", c, dt, view, lanes,
-                                               touching, o.repetitions);
-  time_model<ContactModel<false, false, false>>("Hertz only", c, dt, view, lanes, touching,
+  for (PairKernelIsa isa : {PairKernelIsa::avx512, PairKernelIsa::avx2}) {
+    if (!isa_available(isa)) {
+      std::printf("  %-7s not available in this build or on this CPU\n", isa_name(isa));
+      continue;
+    }
+    time_model<ContactModel<true, true, true>>("full (friction, rolling, damping)", isa, c, dt,
+                                               beads, lanes, touching, o.repetitions);
+    time_model<ContactModel<true, false, true>>("no rolling", isa, c, dt, beads, lanes, touching,
                                                 o.repetitions);
+    time_model<ContactModel<true, true, false>>("no damping", isa, c, dt, beads, lanes, touching,
+                                                o.repetitions);
+    time_model<ContactModel<false, true, true>>("frictionless (rolling, damping)", isa, c, dt,
+                                                beads, lanes, touching, o.repetitions);
+    time_model<ContactModel<false, false, true>>("frictionless, no rolling", isa, c, dt, beads,
+                                                 lanes, touching, o.repetitions);
+    time_model<ContactModel<false, false, false>>("Hertz only", isa, c, dt, beads, lanes, touching,
+                                                  o.repetitions);
+  }
 }
 
 }  // namespace

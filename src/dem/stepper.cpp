@@ -16,6 +16,7 @@
 #include "dem/neighbor/contact_candidates.hpp"
 #include "dem/neighbor/neighbor_list.hpp"
 #include "dem/simd/pair_kernel.hpp"
+#include "dem/simd/pair_kernel_avx512.hpp"
 #include "dem/walls/wall_motion.hpp"
 
 namespace gs::dem {
@@ -85,13 +86,39 @@ class ScopedTimer {
   tbb::tick_count start_;
 };
 
+/// The pair pass of `isa` for Model, chosen once per force evaluation.
+template <class Model>
+PairPass pair_pass_for(PairKernelIsa isa) {
+  switch (isa) {
+    case PairKernelIsa::avx512:
+      return &pair_range_avx512<Model>;
+    case PairKernelIsa::avx2:
+#ifdef __AVX2__
+      return &pair_range_avx2<Model>;
+#else
+      [[fallthrough]];
+#endif
+    case PairKernelIsa::scalar:
+      break;
+  }
+  return &pair_range_scalar<Model>;
+}
+
 }  // namespace
 
 Stepper::Stepper(DemState& state, int threads)
     : state_(state),
       threads_(std::max(1, threads)),
+      isa_(default_pair_kernel_isa()),
       arena_(threads_),
       reads_done_(std::make_unique<std::atomic<bool>[]>(std::size_t(threads_))) {}
+
+void Stepper::set_pair_kernel_isa(PairKernelIsa isa) {
+  if (!isa_available(isa))
+    throw InputError(msg("the ", isa_name(isa), " pair kernel is not available in this build or on",
+                         " this CPU; the widest here is ", isa_name(best_pair_kernel_isa())));
+  isa_ = isa;
+}
 
 void Stepper::prepare() {
   DemState& s = state_;
@@ -305,13 +332,13 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   // the pair kernel has passed block b, nothing in the run reads b's beads again. Only the first
   // blocks of a run whose beads earlier runs read (as j partners) must wait for those runs'
   // kernels (see the two branches below).
-  CandidateLanes& lanes = cand.lanes;
-  const PairParticles view{pair_beads_.data()};
+  const PairKernelArgs pair_args =
+      pair_kernel_args(c, dt, overlap_limit, pair_beads_.data(), cand.lanes);
+  const PairPass pair_pass = pair_pass_for<Model>(isa_);
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
   const auto pair_block = [&](std::size_t b) {
-    return pair_range<Model>(c, dt, overlap_limit, view, lanes, block_groups_[b],
-                             block_groups_[b + 1]);
+    return pair_pass(pair_args, block_groups_[b], block_groups_[b + 1]);
   };
   const bool gravity = s.settings.gravity != Vec3::Zero();
   const auto bead_block = [&](std::size_t b, bool drift) {

@@ -11,6 +11,7 @@
 #include "dem/block_schedule.hpp"
 #include "dem/material.hpp"
 #include "dem/simd/pair_kernel.hpp"
+#include "dem/simd/simd_level.hpp"
 #include "dem/state/dem_state.hpp"
 
 namespace gs::dem {
@@ -47,6 +48,10 @@ class Stepper {
   const DemState& state() const { return state_; }
   int threads() const { return threads_; }
   void set_timing(bool on) { timing_ = on; }
+  /// The pair kernel's instruction set (simd_level.hpp; the default is default_pair_kernel_isa()).
+  /// Results do not depend on it. Throws InputError if `isa` is not available here.
+  void set_pair_kernel_isa(PairKernelIsa isa);
+  PairKernelIsa pair_kernel_isa() const { return isa_; }
   const StepperTimers& timers() const { return timers_; }
 
  private:
@@ -66,6 +71,7 @@ class Stepper {
 
   DemState& state_;
   int threads_;
+  PairKernelIsa isa_;
   tbb::task_arena arena_;
   // Which thread takes which blocks, one schedule per parallel pass (block_schedule.hpp).
   BlockSchedule drift_schedule_, force_schedule_;

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/rng.hpp"
 #include "dem/stepper.hpp"
 #include "support/report.hpp"
@@ -93,6 +94,41 @@ TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalBytes) {
             std::get<dem::ServoLaw>(two.walls[dem::top].normal_law).integral);
   EXPECT_EQ(one.rebuild_count, two.rebuild_count);
   EXPECT_EQ(one.step, two.step);
+}
+
+// The pair kernel's instruction set changes speed only: AVX2 and AVX-512 (where the CPU has it)
+// give the same bytes, so a campaign cached or checkpointed on one node resumes on another.
+TEST(Determinism, Avx2AndAvx512KernelsGiveIdenticalBytes) {
+  if (!dem::isa_available(dem::PairKernelIsa::avx512) ||
+      !dem::isa_available(dem::PairKernelIsa::avx2)) {
+    GTEST_SKIP() << "needs both the AVX2 and the AVX-512 kernel on this CPU";
+  }
+  dem::DemState narrow = dense_scene(), wide = dense_scene();
+  dem::Stepper narrow_stepper(narrow, 2), wide_stepper(wide, 2);
+  narrow_stepper.set_pair_kernel_isa(dem::PairKernelIsa::avx2);
+  wide_stepper.set_pair_kernel_isa(dem::PairKernelIsa::avx512);
+  narrow_stepper.run(1500);
+  wide_stepper.run(1500);
+  EXPECT_TRUE(same_bytes(narrow.particles.position, wide.particles.position));
+  EXPECT_TRUE(same_bytes(narrow.particles.velocity, wide.particles.velocity));
+  EXPECT_TRUE(same_bytes(narrow.particles.angular_velocity, wide.particles.angular_velocity));
+  EXPECT_TRUE(same_bytes(narrow.particles.force, wide.particles.force));
+  EXPECT_TRUE(same_bytes(narrow.pairs.tangential_displacement, wide.pairs.tangential_displacement));
+  EXPECT_TRUE(same_bytes(narrow.pairs.status, wide.pairs.status));
+  EXPECT_EQ(std::memcmp(narrow.walls[dem::top].force.data(), wide.walls[dem::top].force.data(),
+                        sizeof(Vec3)),
+            0);
+}
+
+TEST(Determinism, AnUnavailableKernelIsAClearError) {
+  dem::DemState s = dense_scene();
+  dem::Stepper stepper(s, 1);
+  for (dem::PairKernelIsa isa : {dem::PairKernelIsa::avx512, dem::PairKernelIsa::avx2})
+    if (!dem::isa_available(isa)) {
+      EXPECT_THROW(stepper.set_pair_kernel_isa(isa), InputError);
+    }
+  EXPECT_THROW(dem::parse_pair_kernel_isa("sse9", "GRAINSWEEP_SIMD"), InputError);
+  EXPECT_EQ(dem::parse_pair_kernel_isa("scalar", "GRAINSWEEP_SIMD"), dem::PairKernelIsa::scalar);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "core/types.hpp"
 #include "dem/contact/hertz_normal.hpp"
+#include "dem/contact/model_traits.hpp"
 #include "dem/contact/rolling_cdt.hpp"
 #include "dem/contact/tangential_history.hpp"
 #include "dem/contact/viscoelastic_damping.hpp"
@@ -15,13 +16,6 @@
 #include "dem/state/contacts.hpp"
 
 namespace gs::dem {
-
-template <bool Friction, bool Rolling, bool Damping>
-struct ContactModel {
-  static constexpr bool has_friction = Friction;  ///< tangential spring + history (mu_s > 0)
-  static constexpr bool has_rolling = Rolling;    ///< CDT rolling resistance (mu_r > 0)
-  static constexpr bool has_damping = Damping;    ///< collision damping (e < 1)
-};
 
 using ModelVariant =
     std::variant<ContactModel<true, true, true>, ContactModel<true, true, false>,

@@ -57,7 +57,9 @@ struct alignas(64) JSideResult {
 };
 
 struct CandidateLanes {
-  static constexpr std::size_t kLanes = 4;  ///< doubles per AVX2 register
+  /// Candidates per lane group: the widest kernel's (AVX-512, 8 doubles); block ranges and the
+  /// padding are whole groups, so every kernel covers them in whole steps of its own width.
+  static constexpr std::size_t kLanes = 8;
 
   std::vector<Index> i, j;
   std::vector<Real> offset_x, offset_z;  ///< periodic image offset of j [m] (its y part is 0)

@@ -1,10 +1,12 @@
-// The pair pass of dem/simd/pair_kernel.hpp (AVX2 and scalar) against the scalar contact law
-// evaluate_contact applied candidate by candidate, on random contacts that mix open, sticking and
-// slipping ones, with a candidate count that is not a multiple of the lane count.
+// The pair passes of dem/simd/pair_kernel.hpp (scalar, AVX2, AVX-512) against the scalar contact
+// law evaluate_contact applied candidate by candidate, on random contacts that mix open, sticking
+// and slipping ones, with a candidate count that is not a multiple of the lane count; and the
+// AVX-512 pass against the AVX2 one bit for bit (what lets the stepper pick either).
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -12,6 +14,8 @@
 #include "dem/contact/mixing.hpp"
 #include "dem/material.hpp"
 #include "dem/simd/pair_kernel.hpp"
+#include "dem/simd/pair_kernel_avx512.hpp"
+#include "dem/simd/simd_level.hpp"
 
 namespace gs::dem {
 namespace {
@@ -20,7 +24,7 @@ struct Scene {
   std::vector<Vec3> position, velocity, spin;
   std::vector<Real> radius, mass;
   CandidateLanes lanes;
-  std::size_t count = 0;  // real candidates; lanes.padded_size() is the next multiple of 4
+  std::size_t count = 0;  // real candidates; lanes.padded_size() is the next whole lane group
 };
 
 // Each candidate has its own two beads, at a distance drawn around contact (about a third open)
@@ -104,10 +108,9 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
   using Model = TypeParam;
   const ContactConstants c = make_contact_constants(Material{});
   const Real dt = 1e-7;
-  const std::size_t candidates = 403;  // 100 full groups of 4 and a tail of 3
+  const std::size_t candidates = 403;  // 50 full groups of 8 and a tail of 3
   const Scene scene = make_scene(c, candidates, 17);
   const std::vector<PairBead> beads = pack(scene);
-  const PairParticles view{beads.data()};
 
   // Reference: evaluate_contact per candidate, with the geometry written out here.
   std::vector<Vec3> force(candidates), torque_i(candidates), torque_j(candidates), xi(candidates);
@@ -143,16 +146,14 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
     EXPECT_GT(slipping, 20u);
   }
 
-  auto check = [&](const char* name,
-                   bool (*pass)(const ContactConstants&, Real, Real, const PairParticles&,
-                                CandidateLanes&, std::size_t, std::size_t)) {
+  auto check = [&](const char* name, PairPass pass) {
     SCOPED_TRACE(name);
     CandidateLanes l = scene.lanes;
     // Padding lanes start with garbage results to show that the pass overwrites them.
     for (std::size_t t = candidates; t < l.padded_size(); ++t)
       l.force_x[t] = l.j_side[l.j_slot[t]].force[0] = l.j_side[l.j_slot[t]].torque[2] = 1.0;
     // Overlaps here are below 3 um, far under 0.5 of a radius: no fault.
-    EXPECT_FALSE(pass(c, dt, 0.5, view, l, 0, l.padded_size()));
+    EXPECT_FALSE(pass(pair_kernel_args(c, dt, 0.5, beads.data(), l), 0, l.padded_size()));
     for (std::size_t t = 0; t < candidates; ++t) {
       SCOPED_TRACE(t);
       const Real f_scale = std::max(force[t].norm(), 1e-300);
@@ -185,7 +186,7 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
     // A pass over a part of the list gives the same bits: results depend on nothing but the
     // candidate (here: the second half again, starting at a lane-aligned split).
     CandidateLanes again = scene.lanes;
-    pass(c, dt, 0.5, view, again, 200, again.padded_size());
+    pass(pair_kernel_args(c, dt, 0.5, beads.data(), again), 200, again.padded_size());
     for (std::size_t t = 200; t < candidates; ++t) {
       EXPECT_EQ(again.force_x[t], l.force_x[t]);
       EXPECT_EQ(again.j_side[l.j_slot[t]].torque[2], l.j_side[l.j_slot[t]].torque[2]);
@@ -196,19 +197,64 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
 #ifdef __AVX2__
   check("avx2", &pair_range_avx2<Model>);
 #endif
+  if (isa_available(PairKernelIsa::avx512)) check("avx512", &pair_range_avx512<Model>);
 }
+
+#ifdef __AVX2__
+// Every output of the AVX-512 pass equals the AVX2 pass's bit for bit (compared as bytes), on
+// a scene large enough to mix all-open, mixed and all-touching lane groups of both widths.
+TYPED_TEST(PairKernel, Avx512GivesTheBitsOfAvx2) {
+  using Model = TypeParam;
+  if (!isa_available(PairKernelIsa::avx512)) GTEST_SKIP() << "no AVX-512 on this CPU or build";
+  const ContactConstants c = make_contact_constants(Material{});
+  const Scene scene = make_scene(c, 2001, 29);
+  const std::vector<PairBead> beads = pack(scene);
+  CandidateLanes wide = scene.lanes, narrow = scene.lanes;
+  // Zero limit: every touching candidate is a fault, so both must report one.
+  EXPECT_TRUE(pair_range_avx512<Model>(pair_kernel_args(c, 1e-7, 0.0, beads.data(), wide), 0,
+                                       wide.padded_size()));
+  EXPECT_TRUE(pair_range_avx2<Model>(pair_kernel_args(c, 1e-7, 0.0, beads.data(), narrow), 0,
+                                     narrow.padded_size()));
+  auto same = [](const std::vector<Real>& a, const std::vector<Real>& b) {
+    return std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0;
+  };
+  EXPECT_TRUE(same(wide.force_x, narrow.force_x));
+  EXPECT_TRUE(same(wide.force_y, narrow.force_y));
+  EXPECT_TRUE(same(wide.force_z, narrow.force_z));
+  EXPECT_TRUE(same(wide.torque_i_x, narrow.torque_i_x));
+  EXPECT_TRUE(same(wide.torque_i_y, narrow.torque_i_y));
+  EXPECT_TRUE(same(wide.torque_i_z, narrow.torque_i_z));
+  EXPECT_TRUE(same(wide.xi_x, narrow.xi_x));
+  EXPECT_TRUE(same(wide.xi_y, narrow.xi_y));
+  EXPECT_TRUE(same(wide.xi_z, narrow.xi_z));
+  EXPECT_EQ(wide.status, narrow.status);
+  for (std::size_t t = 0; t < wide.padded_size(); ++t) {
+    const JSideResult &a = wide.j_side[t], &b = narrow.j_side[t];
+    EXPECT_EQ(std::memcmp(a.force, b.force, sizeof a.force), 0) << t;
+    EXPECT_EQ(std::memcmp(a.torque, b.torque, sizeof a.torque), 0) << t;
+  }
+}
+#endif
 
 TEST(PairKernelFault, FlagsAnOverlapAboveTheLimit) {
   const ContactConstants c = make_contact_constants(Material{});
   const Scene scene = make_scene(c, 9, 3);
   const std::vector<PairBead> beads = pack(scene);
-  const PairParticles view{beads.data()};
   using Model = ContactModel<true, true, true>;
-  CandidateLanes l = scene.lanes;
-  // A limit of zero: any touching candidate is a fault (the scene has touching ones).
-  EXPECT_TRUE(pair_range<Model>(c, 1e-7, 0.0, view, l, 0, l.padded_size()));
-  l = scene.lanes;
-  EXPECT_FALSE(pair_range<Model>(c, 1e-7, 0.5, view, l, 0, l.padded_size()));
+  for (PairKernelIsa isa : {PairKernelIsa::scalar, PairKernelIsa::avx2, PairKernelIsa::avx512}) {
+    if (!isa_available(isa)) continue;
+    SCOPED_TRACE(isa_name(isa));
+    const PairPass pass = isa == PairKernelIsa::avx512 ? &pair_range_avx512<Model>
+#ifdef __AVX2__
+                          : isa == PairKernelIsa::avx2 ? &pair_range_avx2<Model>
+#endif
+                                                       : &pair_range_scalar<Model>;
+    CandidateLanes l = scene.lanes;
+    // A limit of zero: any touching candidate is a fault (the scene has touching ones).
+    EXPECT_TRUE(pass(pair_kernel_args(c, 1e-7, 0.0, beads.data(), l), 0, l.padded_size()));
+    l = scene.lanes;
+    EXPECT_FALSE(pass(pair_kernel_args(c, 1e-7, 0.5, beads.data(), l), 0, l.padded_size()));
+  }
 }
 
 }  // namespace
