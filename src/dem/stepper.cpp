@@ -12,6 +12,7 @@
 #include "dem/contact/air_damping.hpp"
 #include "dem/contact/contact_model.hpp"
 #include "dem/contact/mixing.hpp"
+#include "dem/integrate/row.hpp"
 #include "dem/integrate/velocity_verlet.hpp"
 #include "dem/neighbor/contact_candidates.hpp"
 #include "dem/neighbor/neighbor_list.hpp"
@@ -53,19 +54,23 @@ template <class Model>
 }
 
 /// Largest squared displacement of a block's beads since the thin list's build, measured from a
-/// single-precision copy of the positions then (12 bytes a bead to stream instead of 48 for two
-/// double references; the rounding is accounted for in Stepper::rebuild_candidates).
+/// single-precision copy of the positions then (16 bytes a bead to stream instead of 32 for a
+/// double copy; the rounding is accounted for in Stepper::rebuild_candidates).
 struct DisplacementMax {
   Real candidates = 0;
-  [[gnu::always_inline]] void add(const Vec3& x, const Vec3f& x_candidates) {
-    Real sq = 0;
-    for (int a = 0; a < 3; ++a) {
-      const Real d = x[a] - Real(x_candidates[a]);
-      sq += d * d;
-    }
-    candidates = std::max(candidates, sq);
+  [[gnu::always_inline]] void add(Row x, FloatRow x_candidates) {
+    const Row d = xyz(x - __builtin_convertvector(x_candidates, Row));
+    const Row sq = d * d;
+    candidates = std::max(candidates, (sq[0] + sq[1]) + sq[2]);
   }
 };
+
+/// A result record's two rows: lo = (force, torque.x), hi = (torque.y, torque.z, unused).
+[[gnu::always_inline]] inline void load_side(const SideResult& r, Row& lo, Row& hi) {
+  const Real* record = reinterpret_cast<const Real*>(&r);
+  lo = load_row(record);
+  hi = load_row(record + 4);
+}
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -184,9 +189,9 @@ void Stepper::rebuild_candidates() {
   position_at_candidates_.resize(p.size());
   Real rounding_sq = 0, list_offset_sq = 0;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    position_at_candidates_[k] = p.position[k].cast<float>();
-    rounding_sq = std::max(rounding_sq,
-                           (p.position[k] - position_at_candidates_[k].cast<Real>()).squaredNorm());
+    const Vec3f rounded = p.position[k].cast<float>();
+    position_at_candidates_[k] = FloatRow{rounded.x(), rounded.y(), rounded.z(), 0.0f};
+    rounding_sq = std::max(rounding_sq, (p.position[k] - rounded.cast<Real>()).squaredNorm());
     list_offset_sq =
         std::max(list_offset_sq, (p.position[k] - state_.position_at_build[k]).squaredNorm());
   }
@@ -212,6 +217,14 @@ void Stepper::rebuild_candidates() {
     for (std::size_t q = b; q < reach; ++q) first_reader_[q] = std::min(first_reader_[q], b);
   }
   ++timers_.candidate_rebuilds;
+}
+
+bool Stepper::moved_beyond_list(Real distance) const {
+  const std::vector<Vec3>& at_build = state_.position_at_build;
+  const Real limit_sq = distance * distance;
+  for (std::size_t k = 0; k < pair_beads_.size(); ++k)
+    if ((Vec3(pair_beads_[k].position) - at_build[k]).squaredNorm() > limit_sq) return true;
+  return false;
 }
 
 void Stepper::store_pair_history() {
@@ -270,23 +283,33 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     for (int w = 0; w < 2; ++w) advance_wall(s.walls[w], s.time, dt);
     if (!drifted) {
       ScopedTimer timer(timing_, timers_.integrate);
-      for_each_block(
-          n, threads_, drift_schedule_, [&](std::size_t b, std::size_t begin, std::size_t end) {
-            DisplacementMax max;
-            for (std::size_t k = begin; k < end; ++k) {
-              half_kick_and_drift(p.position[k], p.velocity[k], p.angular_velocity[k], p.force[k],
-                                  p.torque[k], p.inv_mass[k], p.inv_inertia[k], dt);
-              pack_pair_bead(pair_beads_[k], p.position[k], p.velocity[k], p.angular_velocity[k],
-                             p.radius[k], p.inv_mass[k], p.inv_inertia[k]);
-              max.add(p.position[k], position_at_candidates_[k]);
-            }
-            block_max_candidate_displacement_sq_[b] = max.candidates;
-          });
+      for_each_block(n, threads_, drift_schedule_,
+                     [&](std::size_t b, std::size_t begin, std::size_t end) {
+                       DisplacementMax max;
+                       // The same row operations as the bead pass's drift, so that a run split in
+                       // two gives the bits of one run.
+                       for (std::size_t k = begin; k < end; ++k) {
+                         PairBead& bead = pair_beads_[k];
+                         Row x = load_row(bead.position), v = load_row(bead.velocity),
+                             w = load_row(bead.angular_velocity);
+                         half_kick_and_drift(x, v, w, row(p.force[k]), row(p.torque[k]), dt);
+                         store_row(bead.position, x);
+                         store_row(bead.velocity, v);
+                         store_row(bead.angular_velocity, w);
+                         max.add(x, position_at_candidates_[k]);
+                       }
+                       block_max_candidate_displacement_sq_[b] = max.candidates;
+                     });
     }
     const Real moved = std::sqrt(*std::max_element(block_max_candidate_displacement_sq_.begin(),
                                                    block_max_candidate_displacement_sq_.end())) +
                        candidate_rounding_;
-    if (moved + candidate_list_offset_ > half_skin) {
+    // The bound decides when to look; the exact displacement since the list's build decides
+    // the rebuild. That depends on the state alone (not on when the thin list was last built,
+    // which a run boundary changes), so a run split in two, or resumed from a checkpoint,
+    // rebuilds at the same steps as one run: a rebuild wraps beads into the box, which changes
+    // the rounding of their pair geometry.
+    if (moved + candidate_list_offset_ > half_skin && moved_beyond_list(half_skin)) {
       ScopedTimer timer(timing_, timers_.neighbor);
       store_pair_history();
       store_bead_state();
@@ -346,38 +369,41 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
     DisplacementMax max;
+    const SideResult *i_side = cand.lanes.i_side.data(), *j_side = cand.lanes.j_side.data();
     for (std::size_t k = begin; k < end; ++k) {
-      const CandidateLanes& l = cand.lanes;
-      Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+      // Each component summed in a fixed order: the i sides in list order, then the j sides
+      // subtracted (an open candidate's stored +0 changes no bit). lo = (F, T.x), hi = (T.y,
+      // T.z, unused).
+      Row lo{}, hi{};
       for (Index e = cand.first_of[k]; e < cand.first_of[k + 1]; ++e) {
-        f += Vec3(l.force_x[e], l.force_y[e], l.force_z[e]);
-        t += Vec3(l.torque_i_x[e], l.torque_i_y[e], l.torque_i_z[e]);
+        Row a, c;
+        load_side(i_side[e], a, c);
+        lo += a;
+        hi += c;
       }
-      // j sides by subtraction: an open candidate's stored +0 changes no bit.
       for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
-        const JSideResult& js = l.j_side[e];
-        f -= Vec3(js.force[0], js.force[1], js.force[2]);
-        t -= Vec3(js.torque[0], js.torque[1], js.torque[2]);
+        Row a, c;
+        load_side(j_side[e], a, c);
+        lo -= a;
+        hi -= c;
       }
-      // The bead's state is worked on in registers and stored once: reloading a vector just
-      // written component by component stalls on store forwarding (perf put 11 % of the
-      // pass's samples on one such load). During a run it lives in the bead's record.
+      Row f = xyz(lo), t = Row{lo[3], hi[0], hi[1], 0.0};
+      // During a run the bead's state lives in its record: rows x, r | v, 1/m | w, 1/I.
       PairBead& bead = pair_beads_[k];
-      Vec3 x(bead.position), v(bead.velocity), w(bead.angular_velocity);
-      const Real r = bead.radius, inv_mass = bead.inv_mass, inv_inertia = bead.inv_inertia;
+      Row x = load_row(bead.position), v = load_row(bead.velocity),
+          w = load_row(bead.angular_velocity);
+      const Real r = x[3];
       bool wall_fault = false;
       for (int side = 0; side < 2; ++side) {
         const Real n_y = inward_normal_y(side);
-        const Real overlap = r - n_y * (x.y() - s.walls[side].y);
+        const Real overlap = r - n_y * (x[1] - s.walls[side].y);
         Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
         if (overlap > 0) {
-          // Copies, so that v and w themselves never have their address taken and
-          // can stay in registers.
-          const Vec3 v_rel = v - wall_velocity[side], spin = w;
           const ContactResult res =
-              wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap, r, v_rel, spin, xi);
-          f += res.force;
-          t += res.torque_i;
+              wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap, r,
+                                  vec3(v) - wall_velocity[side], vec3(w), xi);
+          f += row(res.force);
+          t += row(res.torque_i);
           wall_force[side] -= res.force;
           ++wall_contacts[side];
           s.wall_contacts.status[side][k] = res.status;
@@ -391,26 +417,28 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
       }
       f += air_damping_force(c.air_damping, v);
       // Adding a zero gravity force would change no bit (f is never -0).
-      if (gravity) f += p.mass[k] * s.settings.gravity;
-      if (second_half_kick) half_kick(v, w, f, t, inv_mass, inv_inertia, dt);
-      // One test for nine values: a sum is finite only if every term is (an overflow
-      // of the sum would need magnitudes near 1e308, far outside any physical
-      // state).
-      const bool finite = std::isfinite(x.sum() + v.sum() + w.sum());
-      const bool bead_fault = wall_fault || !finite || x.y() < s.walls[0].y || x.y() > s.walls[1].y;
+      if (gravity) f += row(p.mass[k] * s.settings.gravity);
+      if (second_half_kick) half_kick(v, w, f, t, dt);
+      // One test for all values: a sum is finite only if every term is (an overflow of the sum
+      // would need magnitudes near 1e308, far outside any physical state).
+      const Row sum = x + v + w;
+      const bool finite = std::isfinite((sum[0] + sum[1]) + (sum[2] + sum[3]));
+      const bool bead_fault = wall_fault || !finite || x[1] < s.walls[0].y || x[1] > s.walls[1].y;
       if (bead_fault) fault_.store(true, std::memory_order_relaxed);
       // Only a run's last step needs them (the next run's first kick, observables), and an
       // error report.
       if (!drift || bead_fault) {
-        p.force[k] = f;
-        p.torque[k] = t;
+        p.force[k] = vec3(f);
+        p.torque[k] = vec3(t);
       }
       // A faulty bead keeps the state its fault was found in, for the error report.
       if (drift && !bead_fault) {
-        half_kick_and_drift(x, v, w, f, t, inv_mass, inv_inertia, dt);
+        half_kick_and_drift(x, v, w, f, t, dt);
         max.add(x, position_at_candidates_[k]);
       }
-      pack_pair_bead(bead, x, v, w, r, inv_mass, inv_inertia);
+      store_row(bead.position, x);
+      store_row(bead.velocity, v);
+      store_row(bead.angular_velocity, w);
     }
     if (drift) block_max_candidate_displacement_sq_[b] = max.candidates;
     for (int side = 0; side < 2; ++side) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/block_schedule.hpp"
+#include "dem/integrate/row.hpp"
 #include "dem/material.hpp"
 #include "dem/simd/pair_kernel.hpp"
 #include "dem/simd/simd_level.hpp"
@@ -68,6 +69,8 @@ class Stepper {
   /// Copies the candidates' working history and status back to state_.pairs (see contacts.hpp).
   void store_pair_history();
   void raise_numerical_error() const;
+  /// Whether a bead is more than `distance` [m] from its position at the Verlet list's build.
+  bool moved_beyond_list(Real distance) const;
 
   DemState& state_;
   int threads_;
@@ -96,8 +99,9 @@ class Stepper {
   // The beads' positions, velocities and spins during a run (the pair pass reads them here, see
   // pair_kernel.hpp); state_.particles has them at every return, list build and error.
   std::vector<PairBead> pair_beads_;
-  std::vector<Vec3f> position_at_candidates_;  // positions when candidates_ was built, rounded
-  Real candidate_rounding_ = 0;                // max |x - float(x)| over those positions [m]
+  // Positions when candidates_ was built, rounded to float (fourth entry 0).
+  std::vector<FloatRow> position_at_candidates_;
+  Real candidate_rounding_ = 0;     // max |x - float(x)| over those positions [m]
   Real candidate_list_offset_ = 0;  // max distance from them to state_.position_at_build [m]
   std::vector<ContactCoefficients> wall_coefficients_;  // per bead
   // Per-block partial results, reduced in block order (deterministic for any thread count).

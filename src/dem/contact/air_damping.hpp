@@ -3,11 +3,13 @@
 // Applied to translation only, as LIGGGHTS' fix viscous does.
 
 #include "core/types.hpp"
+#include "dem/integrate/row.hpp"
 
 namespace gs::dem {
 
-inline Vec3 air_damping_force(Real gamma_air, const Vec3& velocity) {
-  return -gamma_air * velocity;
+/// velocity: a bead record's velocity row (its fourth entry, 1/m, is not a velocity).
+[[gnu::always_inline]] inline Row air_damping_force(Real gamma_air, Row velocity) {
+  return -gamma_air * xyz(velocity);
 }
 
 }  // namespace gs::dem

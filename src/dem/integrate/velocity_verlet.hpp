@@ -4,31 +4,25 @@
 //   second half: v += dt/2 F/m,  w += dt/2 T/I                  (after it)
 // The contact kernels see the half-step velocities, which is also what moved the positions.
 // Spheres need no orientation for these contact laws, so none is integrated.
+//
+// Written on the rows of a bead record (dem/simd/pair_kernel_args.hpp: x, r | v, 1/m | w, 1/I),
+// one vector operation for three components, with force and torque rows whose fourth entry is
+// zero, so that the fourth entries (r, 1/m, 1/I) come out unchanged.
 
-#include "core/types.hpp"
+#include "dem/integrate/row.hpp"
 
 namespace gs::dem {
 
-// Written per component: these run inside the bead pass, where GCC's inliner budget is spent
-// and would otherwise leave Eigen's tiny assignment loops as calls.
-[[gnu::always_inline]] inline void half_kick_and_drift(Vec3& x, Vec3& v, Vec3& w, const Vec3& f,
-                                                       const Vec3& t, Real inv_mass,
-                                                       Real inv_inertia, Real dt) {
-  const Real kick_v = 0.5 * dt * inv_mass, kick_w = 0.5 * dt * inv_inertia;
-  for (int a = 0; a < 3; ++a) {
-    v[a] += kick_v * f[a];
-    x[a] += dt * v[a];
-    w[a] += kick_w * t[a];
-  }
+[[gnu::always_inline]] inline void half_kick(Row& v, Row& w, Row f, Row t, Real dt) {
+  const Real kick_v = 0.5 * dt * v[3], kick_w = 0.5 * dt * w[3];
+  v = fma_row(broadcast(kick_v), f, v);
+  w = fma_row(broadcast(kick_w), t, w);
 }
 
-[[gnu::always_inline]] inline void half_kick(Vec3& v, Vec3& w, const Vec3& f, const Vec3& t,
-                                             Real inv_mass, Real inv_inertia, Real dt) {
-  const Real kick_v = 0.5 * dt * inv_mass, kick_w = 0.5 * dt * inv_inertia;
-  for (int a = 0; a < 3; ++a) {
-    v[a] += kick_v * f[a];
-    w[a] += kick_w * t[a];
-  }
+[[gnu::always_inline]] inline void half_kick_and_drift(Row& x, Row& v, Row& w, Row f, Row t,
+                                                       Real dt) {
+  half_kick(v, w, f, t, dt);
+  x = fma_row(broadcast(dt), xyz(v), x);
 }
 
 }  // namespace gs::dem

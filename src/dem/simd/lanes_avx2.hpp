@@ -73,17 +73,17 @@ struct Avx2Lanes {
               _mm256_load_pd(a[2] + offset) - _mm256_load_pd(b[2] + offset),
               _mm256_load_pd(a[3] + offset) - _mm256_load_pd(b[3] + offset), c0, c1, c2, unused);
   }
-  /// Records[slot[0..3]] from the lanes of (force, torque): two transposes, so that each
-  /// record is two aligned 32-byte stores into its own cache line.
-  GS_LANES_INLINE static void store_j_side(JSideResult* records, const Index* slot, V fx, V fy,
-                                           V fz, V tx, V ty, V tz) {
+  /// records[slot[lane]] (records[lane] if slot is null) from the lanes of (force, torque): two
+  /// transposes, so that each record is two aligned 32-byte stores into its own cache line.
+  GS_LANES_INLINE static void store_sides(SideResult* records, const Index* slot, V fx, V fy, V fz,
+                                          V tx, V ty, V tz) {
     const V z = zero();
     V first[4], second[4];
     transpose(fx, fy, fz, tx, first[0], first[1], first[2], first[3]);
     transpose(ty, tz, z, z, second[0], second[1], second[2], second[3]);
     for (std::size_t lane = 0; lane < width; ++lane) {
       // The record as eight doubles: force[0..2], torque[0] | torque[1..2], unused.
-      Real* record = reinterpret_cast<Real*>(records + slot[lane]);
+      Real* record = reinterpret_cast<Real*>(records + (slot ? std::size_t(slot[lane]) : lane));
       _mm256_store_pd(record, first[lane]);
       _mm256_store_pd(record + 4, second[lane]);
     }

@@ -80,12 +80,7 @@ inline PairKernelArgs pair_kernel_args(const ContactConstants& c, Real dt, Real 
   a.xi_y = lanes.xi_y.data();
   a.xi_z = lanes.xi_z.data();
   a.status = reinterpret_cast<std::uint8_t*>(lanes.status.data());
-  a.force_x = lanes.force_x.data();
-  a.force_y = lanes.force_y.data();
-  a.force_z = lanes.force_z.data();
-  a.torque_i_x = lanes.torque_i_x.data();
-  a.torque_i_y = lanes.torque_i_y.data();
-  a.torque_i_z = lanes.torque_i_z.data();
+  a.i_side = lanes.i_side.data();
   a.j_side = lanes.j_side.data();
   return a;
 }
@@ -111,13 +106,11 @@ bool pair_range_scalar(const PairKernelArgs& a, std::size_t begin, std::size_t e
     const Vec3 d = x_i - x_j + Vec3(a.offset_x[t], 0.0, a.offset_z[t]);
     const Real dist_sq = d.squaredNorm();
     const Real radius_sum = a.radius_sum[t];
-    JSideResult& js = a.j_side[a.j_slot[t]];
+    SideResult &is = a.i_side[t], &js = a.j_side[a.j_slot[t]];
     if (dist_sq >= radius_sum * radius_sum) {
       if constexpr (Model::has_friction) a.xi_x[t] = a.xi_y[t] = a.xi_z[t] = 0;
       a.status[t] = std::uint8_t(ContactStatus::open);
-      a.force_x[t] = a.force_y[t] = a.force_z[t] = 0;
-      a.torque_i_x[t] = a.torque_i_y[t] = a.torque_i_z[t] = 0;
-      for (int k = 0; k < 3; ++k) js.force[k] = js.torque[k] = 0;
+      for (int k = 0; k < 3; ++k) is.force[k] = is.torque[k] = js.force[k] = js.torque[k] = 0;
       continue;
     }
     const Real dist = std::sqrt(dist_sq);
@@ -136,14 +129,9 @@ bool pair_range_scalar(const PairKernelArgs& a, std::size_t begin, std::size_t e
       a.xi_z[t] = xi.z();
     }
     a.status[t] = std::uint8_t(r.status);
-    a.force_x[t] = r.force.x();
-    a.force_y[t] = r.force.y();
-    a.force_z[t] = r.force.z();
-    a.torque_i_x[t] = r.torque_i.x();
-    a.torque_i_y[t] = r.torque_i.y();
-    a.torque_i_z[t] = r.torque_i.z();
     for (int k = 0; k < 3; ++k) {
-      js.force[k] = r.force[k];
+      is.force[k] = js.force[k] = r.force[k];
+      is.torque[k] = r.torque_i[k];
       js.torque[k] = -r.torque_j[k];
     }
     if (overlap > a.overlap_limit * std::min(r_i, r_j)) fault = true;

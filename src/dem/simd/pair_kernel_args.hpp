@@ -37,9 +37,7 @@ struct PairKernelArgs {
   const Real* rolling_lever = nullptr;
   Real *xi_x = nullptr, *xi_y = nullptr, *xi_z = nullptr;
   std::uint8_t* status = nullptr;  ///< ContactStatus values
-  Real *force_x = nullptr, *force_y = nullptr, *force_z = nullptr;
-  Real *torque_i_x = nullptr, *torque_i_y = nullptr, *torque_i_z = nullptr;
-  JSideResult* j_side = nullptr;
+  SideResult *i_side = nullptr, *j_side = nullptr;
 };
 
 }  // namespace gs::dem

@@ -95,9 +95,8 @@ template <class L, class Model>
         L::store(a.xi_y + t, zero);
         L::store(a.xi_z + t, zero);
       }
-      for (Real* out : {a.force_x, a.force_y, a.force_z, a.torque_i_x, a.torque_i_y, a.torque_i_z})
-        L::store(out + t, zero);
-      L::store_j_side(a.j_side, a.j_slot + t, zero, zero, zero, zero, zero, zero);
+      L::store_sides(a.i_side + t, nullptr, zero, zero, zero, zero, zero, zero);
+      L::store_sides(a.j_side, a.j_slot + t, zero, zero, zero, zero, zero, zero);
       L::store_status(a.status + t, 0, 0);
       continue;
     }
@@ -180,15 +179,11 @@ template <class L, class Model>
     }
     const V fx = L::keep(touching, force.x), fy = L::keep(touching, force.y),
             fz = L::keep(touching, force.z);
-    L::store(a.force_x + t, fx);
-    L::store(a.force_y + t, fy);
-    L::store(a.force_z + t, fz);
-    L::store(a.torque_i_x + t, L::keep(touching, torque_i.x));
-    L::store(a.torque_i_y + t, L::keep(touching, torque_i.y));
-    L::store(a.torque_i_z + t, L::keep(touching, torque_i.z));
-    L::store_j_side(a.j_side, a.j_slot + t, fx, fy, fz, L::keep(touching, L::negate(torque_j.x)),
-                    L::keep(touching, L::negate(torque_j.y)),
-                    L::keep(touching, L::negate(torque_j.z)));
+    L::store_sides(a.i_side + t, nullptr, fx, fy, fz, L::keep(touching, torque_i.x),
+                   L::keep(touching, torque_i.y), L::keep(touching, torque_i.z));
+    L::store_sides(a.j_side, a.j_slot + t, fx, fy, fz, L::keep(touching, L::negate(torque_j.x)),
+                   L::keep(touching, L::negate(torque_j.y)),
+                   L::keep(touching, L::negate(torque_j.z)));
     L::store_status(a.status + t, touching_bits, slipping_bits);
     const V smaller = L::min(r_i, r_j);
     fault_bits |= touching_bits & L::bits(L::greater(overlap, v_limit * smaller));

@@ -43,19 +43,20 @@ struct ContactCoefficients {
   Real rolling_lever;  ///< R* [m] (bead-wall: unused, the lever is r - delta/2)
 };
 
+/// What one bead of a candidate receives, one cache line per candidate and bead, so that the bead
+/// pass reads it as two vector loads (force[0..2], torque[0] | torque[1..2], unused). i_side[t]
+/// holds the force and torque on i; j_side[j_slot[t]] holds the force on i and the torque on j
+/// negated, so that j subtracts both (an open candidate's +0 changes no bit).
+struct alignas(64) SideResult {
+  Real force[3];   ///< [N]
+  Real torque[3];  ///< [N m]
+  Real unused[2];  ///< never read
+};
+
 /// The thin list's per-candidate data in structure-of-arrays form, candidate order, for the
 /// vectorised pair pass (dem/simd/pair_kernel.hpp). Every array has padded_size() entries, a
 /// multiple of kLanes; the padding entries are the inert candidate i = j = 0, radius_sum = 0,
 /// which never touches.
-/// What bead j of a candidate receives, one cache line per candidate: the bead pass reads these
-/// in j's order, i.e. scattered over the list, so one line per read instead of one per component
-/// matters. Both are stored so that j subtracts them (an open candidate's +0 changes no bit).
-struct alignas(64) JSideResult {
-  Real force[3];   ///< force on i [N]
-  Real torque[3];  ///< torque on j, negated [N m]
-  Real unused[2];
-};
-
 struct CandidateLanes {
   /// Candidates per lane group: the widest kernel's (AVX-512, 8 doubles); block ranges and the
   /// padding are whole groups, so every kernel covers them in whole steps of its own width.
@@ -69,14 +70,12 @@ struct CandidateLanes {
   /// stays the state of record between runs.
   std::vector<Real> xi_x, xi_y, xi_z;
   std::vector<ContactStatus> status;
-  // Per-step results: force on i (j receives its negative) and torque on i, read in list order
-  // by the bead pass; what j receives is in j_side, read in j's order.
-  std::vector<Real> force_x, force_y, force_z;           ///< [N]
-  std::vector<Real> torque_i_x, torque_i_y, torque_i_z;  ///< [N m]
-  /// In j's order (ContactCandidates::as_j), so that the bead pass reads them contiguously: the
-  /// pair pass writes candidate t's record at j_slot[t], a whole cache line that no other
-  /// candidate shares. Padding candidates own the records past the real ones.
-  std::vector<JSideResult> j_side;
+  /// Per-step results for i, in list order (the bead pass reads bead i's run of them).
+  std::vector<SideResult> i_side;
+  /// Per-step results for j, in j's order (ContactCandidates::as_j), so that the bead pass reads
+  /// them contiguously too: the pair pass writes candidate t's record at j_slot[t]. Padding
+  /// candidates own the records past the real ones.
+  std::vector<SideResult> j_side;
   std::vector<Index> j_slot;
 
   std::size_t padded_size() const { return i.size(); }
@@ -86,11 +85,11 @@ struct CandidateLanes {
   void assign_zero(std::size_t candidates) {
     const std::size_t padded = (candidates + kLanes - 1) / kLanes * kLanes;
     for (auto* v : {&i, &j}) v->assign(padded, 0);
-    for (auto* v :
-         {&offset_x, &offset_z, &radius_sum, &normal, &damping, &rolling_lever, &xi_x, &xi_y, &xi_z,
-          &force_x, &force_y, &force_z, &torque_i_x, &torque_i_y, &torque_i_z})
+    for (auto* v : {&offset_x, &offset_z, &radius_sum, &normal, &damping, &rolling_lever, &xi_x,
+                    &xi_y, &xi_z})
       v->assign(padded, 0.0);
-    j_side.assign(padded, JSideResult{});
+    i_side.assign(padded, SideResult{});
+    j_side.assign(padded, SideResult{});
     status.assign(padded, ContactStatus::open);
   }
 };

@@ -151,7 +151,7 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
     CandidateLanes l = scene.lanes;
     // Padding lanes start with garbage results to show that the pass overwrites them.
     for (std::size_t t = candidates; t < l.padded_size(); ++t)
-      l.force_x[t] = l.j_side[l.j_slot[t]].force[0] = l.j_side[l.j_slot[t]].torque[2] = 1.0;
+      l.i_side[t].force[0] = l.j_side[l.j_slot[t]].force[0] = l.j_side[l.j_slot[t]].torque[2] = 1.0;
     // Overlaps here are below 3 um, far under 0.5 of a radius: no fault.
     EXPECT_FALSE(pass(pair_kernel_args(c, dt, 0.5, beads.data(), l), 0, l.padded_size()));
     for (std::size_t t = 0; t < candidates; ++t) {
@@ -160,18 +160,16 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
       const Real t_scale = std::max(torque_i[t].norm() + torque_j[t].norm(), 1e-300);
       const Real xi_scale = std::max(xi[t].norm(), 1e-300);
       EXPECT_EQ(l.status[t], status[t]);
-      EXPECT_TRUE(close(l.force_x[t], force[t].x(), f_scale));
-      EXPECT_TRUE(close(l.force_y[t], force[t].y(), f_scale));
-      EXPECT_TRUE(close(l.force_z[t], force[t].z(), f_scale));
-      EXPECT_TRUE(close(l.torque_i_x[t], torque_i[t].x(), t_scale));
-      EXPECT_TRUE(close(l.torque_i_y[t], torque_i[t].y(), t_scale));
-      EXPECT_TRUE(close(l.torque_i_z[t], torque_i[t].z(), t_scale));
+      EXPECT_TRUE(close(l.i_side[t].force[0], force[t].x(), f_scale));
+      EXPECT_TRUE(close(l.i_side[t].force[1], force[t].y(), f_scale));
+      EXPECT_TRUE(close(l.i_side[t].force[2], force[t].z(), f_scale));
+      EXPECT_TRUE(close(l.i_side[t].torque[0], torque_i[t].x(), t_scale));
+      EXPECT_TRUE(close(l.i_side[t].torque[1], torque_i[t].y(), t_scale));
+      EXPECT_TRUE(close(l.i_side[t].torque[2], torque_i[t].z(), t_scale));
       // Stored negated: j subtracts it.
       for (int a = 0; a < 3; ++a) {
         EXPECT_TRUE(close(l.j_side[l.j_slot[t]].torque[a], -torque_j[t][a], t_scale));
-        EXPECT_EQ(l.j_side[l.j_slot[t]].force[a], a == 0   ? l.force_x[t]
-                                                  : a == 1 ? l.force_y[t]
-                                                           : l.force_z[t]);
+        EXPECT_EQ(l.j_side[l.j_slot[t]].force[a], l.i_side[t].force[a]);
       }
       EXPECT_TRUE(close(l.xi_x[t], xi[t].x(), xi_scale));
       EXPECT_TRUE(close(l.xi_y[t], xi[t].y(), xi_scale));
@@ -179,7 +177,7 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
     }
     for (std::size_t t = candidates; t < l.padded_size(); ++t) {
       EXPECT_EQ(l.status[t], ContactStatus::open);
-      EXPECT_EQ(l.force_x[t], 0.0);
+      EXPECT_EQ(l.i_side[t].force[0], 0.0);
       for (int a = 0; a < 3; ++a) EXPECT_EQ(l.j_side[l.j_slot[t]].force[a], 0.0);
       for (int a = 0; a < 3; ++a) EXPECT_EQ(l.j_side[l.j_slot[t]].torque[a], 0.0);
     }
@@ -188,7 +186,7 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
     CandidateLanes again = scene.lanes;
     pass(pair_kernel_args(c, dt, 0.5, beads.data(), again), 200, again.padded_size());
     for (std::size_t t = 200; t < candidates; ++t) {
-      EXPECT_EQ(again.force_x[t], l.force_x[t]);
+      EXPECT_EQ(again.i_side[t].force[0], l.i_side[t].force[0]);
       EXPECT_EQ(again.j_side[l.j_slot[t]].torque[2], l.j_side[l.j_slot[t]].torque[2]);
       EXPECT_EQ(again.xi_y[t], l.xi_y[t]);
     }
@@ -218,20 +216,16 @@ TYPED_TEST(PairKernel, Avx512GivesTheBitsOfAvx2) {
   auto same = [](const std::vector<Real>& a, const std::vector<Real>& b) {
     return std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0;
   };
-  EXPECT_TRUE(same(wide.force_x, narrow.force_x));
-  EXPECT_TRUE(same(wide.force_y, narrow.force_y));
-  EXPECT_TRUE(same(wide.force_z, narrow.force_z));
-  EXPECT_TRUE(same(wide.torque_i_x, narrow.torque_i_x));
-  EXPECT_TRUE(same(wide.torque_i_y, narrow.torque_i_y));
-  EXPECT_TRUE(same(wide.torque_i_z, narrow.torque_i_z));
   EXPECT_TRUE(same(wide.xi_x, narrow.xi_x));
   EXPECT_TRUE(same(wide.xi_y, narrow.xi_y));
   EXPECT_TRUE(same(wide.xi_z, narrow.xi_z));
   EXPECT_EQ(wide.status, narrow.status);
   for (std::size_t t = 0; t < wide.padded_size(); ++t) {
-    const JSideResult &a = wide.j_side[t], &b = narrow.j_side[t];
-    EXPECT_EQ(std::memcmp(a.force, b.force, sizeof a.force), 0) << t;
-    EXPECT_EQ(std::memcmp(a.torque, b.torque, sizeof a.torque), 0) << t;
+    for (auto side : {&CandidateLanes::i_side, &CandidateLanes::j_side}) {
+      const SideResult &a = (wide.*side)[t], &b = (narrow.*side)[t];
+      EXPECT_EQ(std::memcmp(a.force, b.force, sizeof a.force), 0) << t;
+      EXPECT_EQ(std::memcmp(a.torque, b.torque, sizeof a.torque), 0) << t;
+    }
   }
 }
 #endif

@@ -109,8 +109,31 @@ TEST(Checkpoint, ResumeStepsBitwiseIdentically) {
   Stepper(resumed, 1).run(kResumeSteps);
 
   EXPECT_EQ(resumed.step, kWarmupSteps + kResumeSteps);
-  expect_bitwise_equal(original, resumed);
-  expect_bitwise_equal(reference, resumed);
+  {
+    SCOPED_TRACE("original vs resumed");
+    expect_bitwise_equal(original, resumed);
+  }
+  {
+    SCOPED_TRACE("reference vs resumed");
+    expect_bitwise_equal(reference, resumed);
+  }
+}
+
+// A run boundary rebuilds the thin contact list and so changes the displacement bound the
+// stepper tracks; the Verlet list must still be rebuilt at the same steps (a rebuild wraps beads
+// into the box, which changes the rounding of their pair geometry), or split runs drift apart.
+TEST(Checkpoint, SplitRunsRebuildAtTheSameSteps) {
+  for (const std::int64_t split : {1, 500, 7001, 12000}) {
+    SCOPED_TRACE(split);
+    DemState one = test::make_packing(), two = test::make_packing();
+    Stepper(one, 1).run(split + 3000);
+    Stepper stepper(two, 1);
+    stepper.run(split);
+    const std::int64_t rebuilds_at_split = two.rebuild_count;
+    stepper.run(3000);
+    EXPECT_GT(two.rebuild_count, rebuilds_at_split) << "no list rebuild after the split";
+    expect_bitwise_equal(one, two);
+  }
 }
 
 TEST(Checkpoint, SameStateGivesSameBytes) {
