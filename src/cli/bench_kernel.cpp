@@ -40,32 +40,35 @@ dem::PairPass pass_of(dem::PairKernelIsa isa) {
   return &dem::pair_range_scalar<Model>;
 }
 
-template <class Model>
-void time_model(const char* name, dem::PairKernelIsa isa, const dem::ContactConstants& c, Real dt,
-                const std::vector<dem::PairBead>& beads, const dem::CandidateLanes& frozen,
-                std::size_t touching, int repetitions) {
-  dem::CandidateLanes lanes = frozen;
-  const std::size_t padded = lanes.padded_size();
-  const dem::PairKernelArgs args = dem::pair_kernel_args(c, dt, 1.0, beads.data(), lanes);
-  const dem::PairPass pass = pass_of<Model>(isa);
+/// One kernel under test: the pass, its label, and the best time per pass so far [s].
+struct KernelCase {
+  const char* name;
+  dem::PairKernelIsa isa;
+  dem::PairPass pass;
   double best = 1e300;
-  // Best of five blocks of repetitions: the least disturbed estimate on a shared machine.
-  for (int block = 0; block < 5; ++block) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int r = 0; r < repetitions; ++r) {
-      // The same history every time, so the slip pattern is fixed (assign keeps the storage,
-      // so args stays valid).
-      lanes.xi_x.assign(frozen.xi_x.begin(), frozen.xi_x.end());
-      lanes.xi_y.assign(frozen.xi_y.begin(), frozen.xi_y.end());
-      lanes.xi_z.assign(frozen.xi_z.begin(), frozen.xi_z.end());
-      pass(args, 0, padded);
-    }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    best = std::min(best, s / repetitions);
+};
+
+template <class Model>
+KernelCase kernel_case(const char* name, dem::PairKernelIsa isa) {
+  return KernelCase{name, isa, pass_of<Model>(isa)};
+}
+
+/// One block of `repetitions` passes of `k` over a copy of the frozen list [s per pass].
+double time_block(const KernelCase& k, const dem::ContactConstants& c, Real dt,
+                  const std::vector<dem::PairBead>& beads, const dem::CandidateLanes& frozen,
+                  int repetitions) {
+  dem::CandidateLanes lanes = frozen;
+  const dem::PairKernelArgs args = dem::pair_kernel_args(c, dt, 1.0, beads.data(), lanes);
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int r = 0; r < repetitions; ++r) {
+    // The same history every time, so the slip pattern is fixed (assign keeps the storage, so
+    // args stays valid).
+    lanes.xi_x.assign(frozen.xi_x.begin(), frozen.xi_x.end());
+    lanes.xi_y.assign(frozen.xi_y.begin(), frozen.xi_y.end());
+    lanes.xi_z.assign(frozen.xi_z.begin(), frozen.xi_z.end());
+    k.pass(args, 0, lanes.padded_size());
   }
-  // The history copy is timed too; measured alone it is below 2 % of the full model's time.
-  std::printf("  %-7s %-34s %8.2f ns per candidate  %8.2f ns per touching contact\n",
-              dem::isa_name(isa), name, 1e9 * best / double(padded), 1e9 * best / double(touching));
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repetitions;
 }
 
 void run_kernel(const KernelOptions& o) {
@@ -82,28 +85,39 @@ void run_kernel(const KernelOptions& o) {
   std::size_t touching = 0;
   for (dem::ContactStatus st : lanes.status) touching += st != dem::ContactStatus::open;
   const dem::ContactConstants c = dem::make_contact_constants(s.material);
-  std::printf("pair kernel on %s: %zu candidates (%zu touching), %d repetitions x 5, best block\n",
-              o.scene.c_str(), lanes.padded_size(), touching, o.repetitions);
   using namespace dem;
-  const Real dt = s.settings.dt;
+  std::vector<KernelCase> cases;
   for (PairKernelIsa isa : {PairKernelIsa::avx512, PairKernelIsa::avx2}) {
     if (!isa_available(isa)) {
       std::printf("  %-7s not available in this build or on this CPU\n", isa_name(isa));
       continue;
     }
-    time_model<ContactModel<true, true, true>>("full (friction, rolling, damping)", isa, c, dt,
-                                               beads, lanes, touching, o.repetitions);
-    time_model<ContactModel<true, false, true>>("no rolling", isa, c, dt, beads, lanes, touching,
-                                                o.repetitions);
-    time_model<ContactModel<true, true, false>>("no damping", isa, c, dt, beads, lanes, touching,
-                                                o.repetitions);
-    time_model<ContactModel<false, true, true>>("frictionless (rolling, damping)", isa, c, dt,
-                                                beads, lanes, touching, o.repetitions);
-    time_model<ContactModel<false, false, true>>("frictionless, no rolling", isa, c, dt, beads,
-                                                 lanes, touching, o.repetitions);
-    time_model<ContactModel<false, false, false>>("Hertz only", isa, c, dt, beads, lanes, touching,
-                                                  o.repetitions);
+    cases.push_back(
+        kernel_case<ContactModel<true, true, true>>("full (friction, rolling, damping)", isa));
+    cases.push_back(kernel_case<ContactModel<true, false, true>>("no rolling", isa));
+    cases.push_back(kernel_case<ContactModel<true, true, false>>("no damping", isa));
+    cases.push_back(
+        kernel_case<ContactModel<false, true, true>>("frictionless (rolling, damping)", isa));
+    cases.push_back(kernel_case<ContactModel<false, false, true>>("frictionless, no rolling", isa));
+    cases.push_back(kernel_case<ContactModel<false, false, false>>("Hertz only", isa));
   }
+  // Round robin over the cases, best block per case: on a shared machine whose speed drifts,
+  // every case then sees the same fast and slow phases (best of five blocks in a row did not:
+  // one case's five blocks could all fall in a slow phase).
+  constexpr int kRounds = 10;
+  const int per_block = std::max(1, o.repetitions / kRounds);
+  std::printf(
+      "pair kernel on %s: %zu candidates (%zu touching), %d rounds of %d repetitions per case, "
+      "best block\n",
+      o.scene.c_str(), lanes.padded_size(), touching, kRounds, per_block);
+  for (int round = 0; round < kRounds; ++round)
+    for (KernelCase& k : cases)
+      k.best = std::min(k.best, time_block(k, c, s.settings.dt, beads, lanes, per_block));
+  // The history copy is timed too; measured alone it is below 2 % of the full model's time.
+  for (const KernelCase& k : cases)
+    std::printf("  %-7s %-34s %8.2f ns per candidate  %8.2f ns per touching contact\n",
+                isa_name(k.isa), k.name, 1e9 * k.best / double(lanes.padded_size()),
+                1e9 * k.best / double(touching));
 }
 
 }  // namespace
