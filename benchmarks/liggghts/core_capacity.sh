@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# What two threads can gain on this machine, measured: the 2-thread speed-up of run_side_by_side.sh
+# assumes two equal cores, and a shared VM's two vCPUs are not always equal. Each round runs the
+# 1-thread bench pinned to CPU 0, then pinned to CPU 1, then both at once (two independent
+# processes: the capacity of the two cores together, shared cache and memory included), then the
+# 2-thread bench. The last line is machine-readable:
+#   cpu0=A cpu1=B together=C two_threads=D efficiency=E
+# (medians, particle-steps/s; E = D / C, the share of the two cores' joint capacity that the
+# 2-thread stepper gets).
+#
+# Builds nothing. Env (defaults): GRAINSWEEP (build/src/cli/grainsweep), SCENE
+# (data/bench/packed_4100.json), STEPS (3000), WARMUP (200), ROUNDS (5).
+set -euo pipefail
+
+repo=$(cd "$(dirname "$0")/../.." && pwd)
+gs=${GRAINSWEEP:-$repo/build/src/cli/grainsweep}
+scene=${SCENE:-$repo/data/bench/packed_4100.json}
+steps=${STEPS:-3000}
+warmup=${WARMUP:-200}
+rounds=${ROUNDS:-5}
+[[ -x $gs ]] || { echo "core_capacity.sh: grainsweep not found at $gs" >&2; exit 1; }
+command -v taskset > /dev/null || { echo "core_capacity.sh: taskset (util-linux) not found" >&2; exit 1; }
+[[ $(nproc) -ge 2 ]] || { echo "core_capacity.sh: needs 2 CPUs" >&2; exit 1; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# $1 = threads, then an optional taskset CPU list; prints particle-steps/s.
+bench() {
+  local pin=()
+  [[ -n ${2:-} ]] && pin=(taskset -c "$2")
+  "${pin[@]}" "$gs" bench run --scene "$scene" --steps "$steps" --warmup "$warmup" --threads "$1" |
+    sed -n 's/^particle_steps_per_s=//p'
+}
+
+median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+
+echo "grainsweep 1-thread bench per CPU, both CPUs at once, and 2 threads ($steps steps)"
+printf '%-6s %12s %12s %12s %12s %12s %12s %10s\n' round cpu0 cpu1 "cpu0 (both)" "cpu1 (both)" \
+  together "2 threads" efficiency
+a=() b=() c=() d=() e=()
+for r in $(seq "$rounds"); do
+  sleep 1
+  x0=$(bench 1 0)
+  sleep 1
+  x1=$(bench 1 1)
+  sleep 1
+  bench 1 0 > "$work/both0" &
+  y1=$(bench 1 1)
+  wait
+  y0=$(cat "$work/both0")
+  sleep 1
+  z=$(bench 2)
+  sum=$(awk -v p="$y0" -v q="$y1" 'BEGIN { printf "%.4e", p + q }')
+  eff=$(awk -v z="$z" -v s="$sum" 'BEGIN { printf "%.3f", z / s }')
+  printf '%-6s %12s %12s %12s %12s %12s %12s %10s\n' "$r" "$x0" "$x1" "$y0" "$y1" "$sum" "$z" "$eff"
+  a+=("$x0") b+=("$x1") c+=("$sum") d+=("$z") e+=("$eff")
+done
+echo "cpu0=$(median "${a[@]}") cpu1=$(median "${b[@]}") together=$(median "${c[@]}")" \
+  "two_threads=$(median "${d[@]}") efficiency=$(median "${e[@]}")"
