@@ -5,6 +5,9 @@
 #include "core/types.hpp"
 #include "dem/integrate/row.hpp"
 
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // see integrate/row.hpp
+
 namespace gs::dem {
 
 /// velocity: a bead record's velocity row (its fourth entry, 1/m, is not a velocity).
@@ -13,3 +16,5 @@ namespace gs::dem {
 }
 
 }  // namespace gs::dem
+
+#pragma GCC diagnostic pop

@@ -12,6 +12,11 @@
 
 #include "core/types.hpp"
 
+// Without AVX (not the default build) GCC notes that a 32-byte vector is passed in memory
+// rather than in a register; these functions are all inline, so no call crosses that ABI.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 namespace gs::dem {
 
 using Row = Real __attribute__((vector_size(4 * sizeof(Real))));
@@ -59,3 +64,5 @@ using FloatRow = float __attribute__((vector_size(4 * sizeof(float))));
 }
 
 }  // namespace gs::dem
+
+#pragma GCC diagnostic pop

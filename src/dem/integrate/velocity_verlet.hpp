@@ -11,6 +11,9 @@
 
 #include "dem/integrate/row.hpp"
 
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"  // see integrate/row.hpp
+
 namespace gs::dem {
 
 [[gnu::always_inline]] inline void half_kick(Row& v, Row& w, Row f, Row t, Real dt) {
@@ -26,3 +29,5 @@ namespace gs::dem {
 }
 
 }  // namespace gs::dem
+
+#pragma GCC diagnostic pop
