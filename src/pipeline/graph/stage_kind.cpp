@@ -13,14 +13,18 @@ struct KindInfo {
   bool dem;
 };
 
+// DEM stages at version 2: the stepper of 2026-12-13 (session 4) changed the last bits of every
+// trajectory (the pair kernel's FMA contractions, and Verlet rebuilds decided on the exact
+// displacement), so results cached or checkpointed by the earlier stepper are recomputed rather
+// than continued.
 constexpr KindInfo kKinds[] = {
-    {StageKind::packing, "packing", 1, true},
-    {StageKind::preparation, "preparation", 1, true},
-    {StageKind::compression, "compression", 1, true},
-    {StageKind::shear, "shear", 1, true},
+    {StageKind::packing, "packing", 2, true},
+    {StageKind::preparation, "preparation", 2, true},
+    {StageKind::compression, "compression", 2, true},
+    {StageKind::shear, "shear", 2, true},
     {StageKind::moduli, "moduli", 1, false},
     {StageKind::moduli_vs_stress, "moduli_vs_stress", 1, false},
-    {StageKind::sweep, "sweep", 1, true},
+    {StageKind::sweep, "sweep", 2, true},
     {StageKind::spectrum, "spectrum", 1, false},
     {StageKind::peaks, "peaks", 1, false},
     {StageKind::mode_tracking, "mode_tracking", 1, false},
