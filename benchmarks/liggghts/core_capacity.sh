@@ -12,11 +12,7 @@
 # (data/bench/packed_4100.json), STEPS (3000), WARMUP (200), ROUNDS (5).
 set -euo pipefail
 
-repo=$(cd "$(dirname "$0")/../.." && pwd)
-gs=${GRAINSWEEP:-$repo/build/src/cli/grainsweep}
-scene=${SCENE:-$repo/data/bench/packed_4100.json}
-steps=${STEPS:-3000}
-warmup=${WARMUP:-200}
+source "$(dirname "$0")/common.sh"
 rounds=${ROUNDS:-5}
 [[ -x $gs ]] || { echo "core_capacity.sh: grainsweep not found at $gs" >&2; exit 1; }
 command -v taskset > /dev/null || { echo "core_capacity.sh: taskset (util-linux) not found" >&2; exit 1; }
@@ -33,7 +29,6 @@ bench() {
     sed -n 's/^particle_steps_per_s=//p'
 }
 
-median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 echo "grainsweep 1-thread bench per CPU, both CPUs at once, and 2 threads ($steps steps)"
 printf '%-6s %12s %12s %12s %12s %12s %12s %10s\n' round cpu0 cpu1 "cpu0 (both)" "cpu1 (both)" \

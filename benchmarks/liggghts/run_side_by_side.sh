@@ -19,11 +19,7 @@
 #   SETTLE_S    pause before each run [s] (1)
 set -euo pipefail
 
-repo=$(cd "$(dirname "$0")/../.." && pwd)
-gs=${GRAINSWEEP:-$repo/build/src/cli/grainsweep}
-scene=${SCENE:-$repo/data/bench/packed_4100.json}
-steps=${STEPS:-3000}
-warmup=${WARMUP:-200}
+source "$(dirname "$0")/common.sh"
 rounds=${ROUNDS:-3}
 input=$repo/benchmarks/liggghts/in.packed_bench
 read -r -a mpirun_flags <<< "${MPIRUN_FLAGS:-}"
@@ -75,7 +71,6 @@ run_lg() {
     "$work/lg_$1.out"
 }
 
-median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f\n", a / b }'; }
 
 echo "grainsweep vs LIGGGHTS 3.8: $(basename "$scene"), $steps timed steps after $warmup warm-up steps"

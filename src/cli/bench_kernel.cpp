@@ -16,7 +16,6 @@
 #include "dem/contact/contact_model.hpp"
 #include "dem/neighbor/spatial_order.hpp"
 #include "dem/simd/pair_kernel.hpp"
-#include "dem/simd/pair_kernel_avx512.hpp"
 #include "dem/simd/simd_level.hpp"
 #include "dem/stepper.hpp"
 #include "io/scene_json.hpp"
@@ -30,16 +29,6 @@ struct KernelOptions {
   int repetitions = 2000;
 };
 
-/// The pair pass of `isa` for Model (as the stepper chooses it).
-template <class Model>
-dem::PairPass pass_of(dem::PairKernelIsa isa) {
-  if (isa == dem::PairKernelIsa::avx512) return &dem::pair_range_avx512<Model>;
-#ifdef __AVX2__
-  if (isa == dem::PairKernelIsa::avx2) return &dem::pair_range_avx2<Model>;
-#endif
-  return &dem::pair_range_scalar<Model>;
-}
-
 /// One kernel under test: the pass, its label, and the best time per pass so far [s].
 struct KernelCase {
   const char* name;
@@ -50,7 +39,7 @@ struct KernelCase {
 
 template <class Model>
 KernelCase kernel_case(const char* name, dem::PairKernelIsa isa) {
-  return KernelCase{name, isa, pass_of<Model>(isa)};
+  return KernelCase{name, isa, dem::pair_pass_for<Model>(isa)};
 }
 
 /// One block of `repetitions` passes of `k` over a copy of the frozen list [s per pass].

@@ -17,7 +17,6 @@
 #include "dem/neighbor/contact_candidates.hpp"
 #include "dem/neighbor/neighbor_list.hpp"
 #include "dem/simd/pair_kernel.hpp"
-#include "dem/simd/pair_kernel_avx512.hpp"
 #include "dem/walls/wall_motion.hpp"
 
 namespace gs::dem {
@@ -90,24 +89,6 @@ class ScopedTimer {
   double& sink_;
   tbb::tick_count start_;
 };
-
-/// The pair pass of `isa` for Model, chosen once per force evaluation.
-template <class Model>
-PairPass pair_pass_for(PairKernelIsa isa) {
-  switch (isa) {
-    case PairKernelIsa::avx512:
-      return &pair_range_avx512<Model>;
-    case PairKernelIsa::avx2:
-#ifdef __AVX2__
-      return &pair_range_avx2<Model>;
-#else
-      [[fallthrough]];
-#endif
-    case PairKernelIsa::scalar:
-      break;
-  }
-  return &pair_range_scalar<Model>;
-}
 
 }  // namespace
 

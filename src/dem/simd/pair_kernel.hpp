@@ -39,7 +39,9 @@
 #include "dem/material.hpp"
 #include "dem/simd/lanes_avx2.hpp"
 #include "dem/simd/pair_kernel_args.hpp"
+#include "dem/simd/pair_kernel_avx512.hpp"
 #include "dem/simd/pair_kernel_lanes.hpp"
+#include "dem/simd/simd_level.hpp"
 #include "dem/state/contacts.hpp"
 
 namespace gs::dem {
@@ -146,5 +148,23 @@ bool pair_range_avx2(const PairKernelArgs& a, std::size_t begin, std::size_t end
   return pair_lanes<Avx2Lanes, Model>(a, begin, end);
 }
 #endif
+
+/// The pair pass of `isa` for Model (the stepper chooses it once per force evaluation).
+template <class Model>
+PairPass pair_pass_for(PairKernelIsa isa) {
+  switch (isa) {
+    case PairKernelIsa::avx512:
+      return &pair_range_avx512<Model>;
+    case PairKernelIsa::avx2:
+#ifdef __AVX2__
+      return &pair_range_avx2<Model>;
+#else
+      [[fallthrough]];
+#endif
+    case PairKernelIsa::scalar:
+      break;
+  }
+  return &pair_range_scalar<Model>;
+}
 
 }  // namespace gs::dem

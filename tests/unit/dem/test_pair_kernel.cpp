@@ -238,11 +238,7 @@ TEST(PairKernelFault, FlagsAnOverlapAboveTheLimit) {
   for (PairKernelIsa isa : {PairKernelIsa::scalar, PairKernelIsa::avx2, PairKernelIsa::avx512}) {
     if (!isa_available(isa)) continue;
     SCOPED_TRACE(isa_name(isa));
-    const PairPass pass = isa == PairKernelIsa::avx512 ? &pair_range_avx512<Model>
-#ifdef __AVX2__
-                          : isa == PairKernelIsa::avx2 ? &pair_range_avx2<Model>
-#endif
-                                                       : &pair_range_scalar<Model>;
+    const PairPass pass = pair_pass_for<Model>(isa);
     CandidateLanes l = scene.lanes;
     // A limit of zero: any touching candidate is a fault (the scene has touching ones).
     EXPECT_TRUE(pass(pair_kernel_args(c, 1e-7, 0.0, beads.data(), l), 0, l.padded_size()));
