@@ -31,6 +31,17 @@ add_library(grainsweep_options INTERFACE)
 target_compile_options(grainsweep_options INTERFACE -Wall -Wextra ${GRAINSWEEP_ARCH_FLAGS})
 target_include_directories(grainsweep_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
+# Sanitizer build, e.g. -DGRAINSWEEP_SANITIZE=address,undefined (README, "Sanitizers"): every
+# grainsweep target is instrumented, and any report aborts the test that triggered it.
+set(GRAINSWEEP_SANITIZE "" CACHE STRING
+  "Comma-separated -fsanitize= list (e.g. address,undefined); empty: none")
+if(GRAINSWEEP_SANITIZE)
+  set(GRAINSWEEP_SANITIZE_FLAGS -fsanitize=${GRAINSWEEP_SANITIZE} -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  target_compile_options(grainsweep_options INTERFACE ${GRAINSWEEP_SANITIZE_FLAGS})
+  target_link_options(grainsweep_options INTERFACE ${GRAINSWEEP_SANITIZE_FLAGS})
+endif()
+
 add_subdirectory(src)
 
 if(GRAINSWEEP_BUILD_TESTS)

@@ -12,7 +12,7 @@ function(grainsweep_add_test)
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(dir unit/analysis unit/dem unit/io unit/protocols unit/pipeline validation)
+foreach(dir unit/analysis unit/dem unit/io unit/protocols unit/pipeline unit/cli validation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -5,9 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 
+#include "cli/option_checks.hpp"
 #include "core/error.hpp"
 #include "dem/build/random_packing.hpp"
 #include "dem/neighbor/spatial_order.hpp"
@@ -163,20 +165,38 @@ void add_bench_command(CLI::App& app) {
 
   auto p = std::make_shared<PrepareOptions>();
   CLI::App* prep = bench->add_subcommand("prepare", "Build and save the dense benchmark packing");
-  prep->add_option("--beads", p->beads, "Bead count")->capture_default_str();
-  prep->add_option("--stress", p->stress, "Confining stress [Pa]")->capture_default_str();
-  prep->add_option("--box", p->lx, "Box side lx = lz [m]")->capture_default_str();
-  prep->add_option("--seed", p->seed, "Insertion seed")->capture_default_str();
-  prep->add_option("--threads,-j", p->threads, "Threads")->capture_default_str();
-  prep->add_option("--out,-o", p->out, "Output scene JSON")->capture_default_str();
+  prep->add_option("--beads", p->beads, "Bead count")
+      ->capture_default_str()
+      ->check(integer_in(1, 10'000'000, "a bead count"));
+  prep->add_option("--stress", p->stress, "Confining stress [Pa]")
+      ->capture_default_str()
+      ->check(positive_real("a confining stress", "Pa", 1e10));
+  prep->add_option("--box", p->lx, "Box side lx = lz [m]")
+      ->capture_default_str()
+      ->check(positive_real("a box side", "m", 10));
+  prep->add_option("--seed", p->seed, "Insertion seed")
+      ->capture_default_str()
+      ->check(integer_in(0, std::numeric_limits<std::int64_t>::max(), "a seed"));
+  prep->add_option("--threads,-j", p->threads, "Threads")
+      ->capture_default_str()
+      ->check(thread_count());
+  prep->add_option("--out,-o", p->out, "Output scene JSON")
+      ->capture_default_str()
+      ->check(output_file());
   prep->callback([p] { prepare(*p); });
 
   auto r = std::make_shared<RunOptions>();
   CLI::App* run = bench->add_subcommand("run", "Time steady stepping of the packed scene");
-  run->add_option("--scene", r->scene, "Scene JSON")->capture_default_str();
-  run->add_option("--steps", r->steps, "Timed steps")->capture_default_str();
-  run->add_option("--warmup", r->warmup, "Untimed steps first")->capture_default_str();
-  run->add_option("--threads,-j", r->threads, "Threads")->capture_default_str();
+  run->add_option("--scene", r->scene, "Scene JSON")->capture_default_str()->check(input_file());
+  run->add_option("--steps", r->steps, "Timed steps")
+      ->capture_default_str()
+      ->check(integer_in(1, std::numeric_limits<std::int64_t>::max(), "a step count"));
+  run->add_option("--warmup", r->warmup, "Untimed steps first")
+      ->capture_default_str()
+      ->check(integer_in(0, std::numeric_limits<std::int64_t>::max(), "a step count"));
+  run->add_option("--threads,-j", r->threads, "Threads")
+      ->capture_default_str()
+      ->check(thread_count());
   run->add_option("--variant", r->variant, "Contact model variant")
       ->check(CLI::IsMember({"full", "no-rolling", "frictionless", "no-damping"}))
       ->capture_default_str();
@@ -194,8 +214,8 @@ void add_bench_command(CLI::App& app) {
   auto scene = std::make_shared<std::string>("data/bench/packed_4100.json");
   auto out = std::make_shared<std::string>("packed_4100.data");
   CLI::App* exp = bench->add_subcommand("export-lammps", "Write the scene as a LIGGGHTS data file");
-  exp->add_option("--scene", *scene, "Scene JSON")->capture_default_str();
-  exp->add_option("--out,-o", *out, "Data file")->capture_default_str();
+  exp->add_option("--scene", *scene, "Scene JSON")->capture_default_str()->check(input_file());
+  exp->add_option("--out,-o", *out, "Data file")->capture_default_str()->check(output_file());
   exp->callback([scene, out] {
     io::write_lammps_data(*out, io::load_scene(*scene).state);
     std::printf("wrote %s\n", out->c_str());

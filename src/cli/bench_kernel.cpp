@@ -6,6 +6,8 @@
 
 #include "cli/bench_kernel.hpp"
 
+#include "cli/option_checks.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -115,9 +117,10 @@ void add_bench_kernel_command(CLI::App& bench) {
   auto o = std::make_shared<KernelOptions>();
   CLI::App* k = bench.add_subcommand(
       "kernel", "Time the pair-force kernel alone for each set of contact terms (frozen list)");
-  k->add_option("--scene", o->scene, "Scene JSON")->capture_default_str();
+  k->add_option("--scene", o->scene, "Scene JSON")->capture_default_str()->check(input_file());
   k->add_option("--repetitions", o->repetitions, "Kernel passes per timed block")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integer_in(1, 1'000'000, "a repetition count"));
   k->callback([o] { run_kernel(*o); });
 }
 

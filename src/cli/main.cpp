@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
   gs::cli::add_workflow_commands(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::ValidationError& e) {
+    // A value outside its stated range (cli/option_checks.hpp) is bad input like any other.
+    std::fprintf(stderr, "grainsweep: input error: %s\n", e.what());
+    return 2;
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const gs::InputError& e) {

@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 
 #include "analysis/local_strain.hpp"
 #include "analysis/moduli.hpp"
 #include "analysis/peaks.hpp"
+#include "cli/option_checks.hpp"
 #include "core/error.hpp"
 #include "dem/observe/observables.hpp"
 #include "io/hdf5/checkpoint.hpp"
@@ -91,6 +94,9 @@ json prepare_parameters(const PrepareOptions& o) {
 /// --extra-pieces equal pieces, to measure what ending early changed; the checkpoint keeps the
 /// sample as the criterion left it.
 void prepare(const PrepareOptions& o) {
+  // Every file this command writes, checked before the preparation's minutes of stepping.
+  require_output_file(o.out + ".json", "--out (its JSON record)");
+  require_output_file(records_path(o.records, o.out, ".records.h5"), "--records");
   protocols::PackingParams pp;
   pp.count = o.beads;
   pp.seed = o.seed;
@@ -186,6 +192,7 @@ struct CyclesOptions {
 };
 
 void cycles(const CyclesOptions& o) {
+  require_output_file(records_path(o.records, o.sample, ".cycles.h5"), "--records");
   const dem::DemState prepared = io::read_checkpoint(o.sample);
   protocols::CycleParams p;
   p.paper_rate = o.paper_rate;
@@ -265,8 +272,28 @@ struct SweepSummary {
   }
 };
 
+/// The checks that involve several options (each option's own range is checked by CLI11).
+void check_sweep_options(const SweepOptions& o, const dem::DemState& s) {
+  if (o.count > 1 && !(o.to > o.from))
+    throw InputError(msg("--to: found ", o.to, ", expected a frequency above --from = ", o.from,
+                         " rad/s (or --count 1)"));
+  if (o.averaging > o.periods)
+    throw InputError(msg("--averaging: found ", o.averaging, ", expected at most --periods = ",
+                         o.periods, " (the averaging window is the last N' of the N periods)"));
+  const double highest = std::max(o.from, o.to);
+  const double interval = 2 * std::numbers::pi / highest / o.samples;
+  if (interval < s.settings.dt)
+    throw InputError(
+        msg("--samples: found ", o.samples, ", expected at most ",
+            std::floor(2 * std::numbers::pi / highest / s.settings.dt),
+            " at the highest frequency ", highest,
+            " rad/s: a sample interval must be at least one time step dt = ", s.settings.dt, " s"));
+}
+
 void sweep(const SweepOptions& o) {
+  require_output_file(records_path(o.records, o.sample, ".sweep.h5"), "--records");
   dem::DemState s = io::read_checkpoint(o.sample);
+  check_sweep_options(o, s);
   if (o.friction >= 0) protocols::override_friction(s, o.friction);
   protocols::AcStepParams p;
   p.stress = o.stress > 0 ? o.stress : dem::wall_stresses(s).normal[1];
@@ -358,76 +385,114 @@ void add_protocol_command(CLI::App& app) {
 
   auto p = std::make_shared<PrepareOptions>();
   CLI::App* prep = cmd->add_subcommand("prepare", "Packing, compaction, perturbation, relaxation");
-  prep->add_option("--beads", p->beads)->capture_default_str();
-  prep->add_option("--stress", p->stress, "Confining stress [Pa]")->capture_default_str();
-  prep->add_option("--box", p->box, "Box side lx = lz [m]")->capture_default_str();
-  prep->add_option("--seed", p->seed)->capture_default_str();
+  prep->add_option("--beads", p->beads)
+      ->capture_default_str()
+      ->check(integer_in(1, 10'000'000, "a bead count"));
+  prep->add_option("--stress", p->stress, "Confining stress [Pa]")
+      ->capture_default_str()
+      ->check(positive_real("a confining stress", "Pa", 1e10));
+  prep->add_option("--box", p->box, "Box side lx = lz [m]")
+      ->capture_default_str()
+      ->check(positive_real("a box side", "m", 10));
+  prep->add_option("--seed", p->seed)
+      ->capture_default_str()
+      ->check(integer_in(0, std::numeric_limits<std::int64_t>::max(), "a seed"));
   prep->add_option("--compaction-time", p->compaction_time,
                    "Delta t_1 [s]: the bottom wall's v_max falls to 0 over it (paper: 0.2)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_real("a duration", "s", 1e3));
   prep->add_flag("--full-compaction", p->full_compaction,
                  "Run the whole compaction time (paper) instead of ending on the criterion");
   prep->add_option(
           "--perturbation-time", p->perturbation_time,
           "[s], default the paper's; measured on 1000 beads at 1e5 Pa: 0.2 s gives 82 % of "
           "its densification, 0.01 s leaves a sample that creeps (moduli off by 15 %)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(real_in(0, 1e3, "a duration", "s"));
   prep->add_option("--extra-relaxation", p->extra_relaxation,
                    "Continue relaxing this long [s] past the criterion, to measure its effect")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(real_in(0, 1e3, "a duration", "s"));
   prep->add_option("--extra-pieces", p->extra_pieces,
                    "Record the extra relaxation after each of this many equal pieces")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, 1'000'000, "a piece count"));
   prep->add_option("--prep-air-damping", p->prep_air_damping,
                    "Air damping during compaction [kg/s]")
-      ->capture_default_str();
-  prep->add_option("--servo-gain", p->gain, "Servo gain k_p")->capture_default_str();
-  prep->add_option("--threads,-j", p->threads)->capture_default_str();
-  prep->add_option("--out,-o", p->out, "Sample checkpoint (HDF5)")->capture_default_str();
+      ->capture_default_str()
+      ->check(real_in(0, 1e3, "an air damping coefficient", "kg/s"));
+  prep->add_option("--servo-gain", p->gain, "Servo gain k_p")
+      ->capture_default_str()
+      ->check(positive_real("a servo gain", "", 1e3));
+  prep->add_option("--threads,-j", p->threads)->capture_default_str()->check(thread_count());
+  prep->add_option("--out,-o", p->out, "Sample checkpoint (HDF5)")
+      ->capture_default_str()
+      ->check(output_file());
   prep->add_option("--records", p->records,
                    "Stage records (HDF5, docs/records-format.md; default: OUT with .h5 -> "
-                   ".records.h5)");
+                   ".records.h5)")
+      ->check(output_file());
   prep->callback([p] { prepare(*p); });
 
   auto c = std::make_shared<CyclesOptions>();
   CLI::App* cyc = cmd->add_subcommand("cycles", "Compression and shear cycles, K and G");
-  cyc->add_option("sample", c->sample)->capture_default_str();
+  cyc->add_option("sample", c->sample)->capture_default_str()->check(input_file());
   cyc->add_flag("--paper-rate", c->paper_rate, "v_lid = 1e-7 m/s, 0.2 s legs (1e7 steps)");
   cyc->add_option("--transit-times", c->transit_times, "Leg length in wave transit times")
-      ->capture_default_str();
-  cyc->add_option("--threads,-j", c->threads)->capture_default_str();
+      ->capture_default_str()
+      ->check(positive_real("a leg length in transit times", "", 1e6));
+  cyc->add_option("--threads,-j", c->threads)->capture_default_str()->check(thread_count());
   cyc->add_option("--records", c->records,
-                  "Cycle series and moduli (HDF5; default: SAMPLE with .h5 -> .cycles.h5)");
+                  "Cycle series and moduli (HDF5; default: SAMPLE with .h5 -> .cycles.h5)")
+      ->check(output_file());
   cyc->callback([c] { cycles(*c); });
 
   auto w = std::make_shared<SweepOptions>();
   CLI::App* sw = cmd->add_subcommand("sweep", "A frequency sweep under the AC wall drive");
-  sw->add_option("sample", w->sample)->capture_default_str();
-  sw->add_option("--amplitude", w->amplitude, "A_drive [m]")->capture_default_str();
-  sw->add_option("--from", w->from, "First omega [rad/s]")->capture_default_str();
-  sw->add_option("--to", w->to, "Last omega [rad/s]")->capture_default_str();
-  sw->add_option("--count", w->count, "Frequencies")->capture_default_str();
-  sw->add_option("--periods", w->periods, "N")->capture_default_str();
-  sw->add_option("--averaging", w->averaging, "N'")->capture_default_str();
-  sw->add_option("--samples", w->samples, "Samples per period")->capture_default_str();
-  sw->add_option("--friction", w->friction, "Override mu_s for the sweep");
-  sw->add_option("--stress", w->stress, "Bottom servo target [Pa] (default: the sample's)");
+  sw->add_option("sample", w->sample)->capture_default_str()->check(input_file());
+  sw->add_option("--amplitude", w->amplitude, "A_drive [m]")
+      ->capture_default_str()
+      ->check(positive_real("a drive amplitude", "m", 1e-2));
+  sw->add_option("--from", w->from, "First omega [rad/s]")
+      ->capture_default_str()
+      ->check(positive_real("an angular frequency", "rad/s", 1e9));
+  sw->add_option("--to", w->to, "Last omega [rad/s]")
+      ->capture_default_str()
+      ->check(positive_real("an angular frequency", "rad/s", 1e9));
+  sw->add_option("--count", w->count, "Frequencies")
+      ->capture_default_str()
+      ->check(integer_in(1, 10'000'000, "a frequency count"));
+  sw->add_option("--periods", w->periods, "N")
+      ->capture_default_str()
+      ->check(integer_in(1, 100'000'000, "a period count"));
+  sw->add_option("--averaging", w->averaging, "N'")
+      ->capture_default_str()
+      ->check(integer_in(1, 100'000'000, "a period count"));
+  sw->add_option("--samples", w->samples, "Samples per period")
+      ->capture_default_str()
+      ->check(integer_in(4, 100'000, "samples per period"));
+  sw->add_option("--friction", w->friction, "Override mu_s for the sweep")
+      ->check(real_in(0, 1e6, "a friction coefficient", ""));
+  sw->add_option("--stress", w->stress, "Bottom servo target [Pa] (default: the sample's)")
+      ->check(positive_real("a confining stress", "Pa", 1e10));
   sw->add_option("--servo-gain", w->servo_gain, "Bottom servo k_p during the drive")
-      ->capture_default_str();
-  sw->add_option("--threads,-j", w->threads)->capture_default_str();
+      ->capture_default_str()
+      ->check(positive_real("a servo gain", "", 1e3));
+  sw->add_option("--threads,-j", w->threads)->capture_default_str()->check(thread_count());
   sw->add_option("--records", w->records,
-                 "Step records and summary (HDF5; default: SAMPLE with .h5 -> .sweep.h5)");
+                 "Step records and summary (HDF5; default: SAMPLE with .h5 -> .sweep.h5)")
+      ->check(output_file());
   sw->add_option("--records-every", w->records_every,
                  "Rewrite the records file after every this many steps (and at the end)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integer_in(0, 100'000'000, "a step count (0: only at the end)"));
   sw->callback([w] { sweep(*w); });
 
   auto records = std::make_shared<std::string>();
   CLI::App* rec = cmd->add_subcommand("records", "Print a protocol results file (HDF5) as JSON");
   rec->add_option("file", *records, "e.g. sample.records.h5, sample.cycles.h5, sample.sweep.h5")
-      ->required();
+      ->required()
+      ->check(input_file());
   rec->callback([records] { show_records(*records); });
 }
 

@@ -5,24 +5,20 @@
 
 #ifdef GS_WITH_PIPELINE
 
-#include <csignal>
+#include <chrono>
+#include <map>
 #include <memory>
+#include <mutex>
 
+#include "cli/option_checks.hpp"
+#include "cli/stop_signals.hpp"
+#include "core/error.hpp"
 #include "pipeline/campaign_run.hpp"
 #include "pipeline/exec/console_observer.hpp"
 
 namespace gs::cli {
 
 namespace {
-
-std::atomic<bool> g_interrupt{false};
-
-extern "C" void on_sigint(int) {
-  // First Ctrl-C: stop at the next step boundary after a checkpoint. Second: default action.
-  g_interrupt.store(true);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
 
 struct RunOptionsCli {
   std::string workflow;
@@ -34,27 +30,82 @@ struct RunOptionsCli {
   double interval = 5.0;
 };
 
+/// Forwards to the console and remembers which nodes are running, and since when they last
+/// reported, to say what a slow stop is waiting for.
+class RunningNodes : public pipeline::RunObserver {
+ public:
+  explicit RunningNodes(pipeline::RunObserver& next) : next_(next) {}
+  void started(const pipeline::NodeSpec& node, bool dem) override {
+    {
+      std::lock_guard<std::mutex> guard(mutex_);
+      last_report_[node.label] = Clock::now();
+      any_started_ = true;
+    }
+    next_.started(node, dem);
+  }
+  void progress(const pipeline::NodeSpec& node, const pipeline::NodeProgress& p) override {
+    {
+      std::lock_guard<std::mutex> guard(mutex_);
+      last_report_[node.label] = Clock::now();
+    }
+    next_.progress(node, p);
+  }
+  void finished(const pipeline::NodeSpec& node, const pipeline::NodeReport& r) override {
+    {
+      std::lock_guard<std::mutex> guard(mutex_);
+      last_report_.erase(node.label);
+    }
+    next_.finished(node, r);
+  }
+  void warning(const std::string& text) override { next_.warning(text); }
+
+  std::string describe() {
+    std::lock_guard<std::mutex> guard(mutex_);
+    if (last_report_.empty())
+      return any_started_ ? "every node has stopped; the run is writing its summary"
+                          : "no node has started yet (the run may be waiting for the cache "
+                            "lock or reading the cache)";
+    std::string text = "waiting for " + std::to_string(last_report_.size()) +
+                       " running node(s) to reach a step boundary and write a checkpoint:";
+    const auto now = Clock::now();
+    for (const auto& [label, at] : last_report_)
+      text += gs::msg(" ", label, " (last report ",
+                      int(std::chrono::duration<double>(now - at).count()), " s ago)");
+    return text;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  pipeline::RunObserver& next_;
+  std::mutex mutex_;
+  std::map<std::string, Clock::time_point> last_report_;
+  bool any_started_ = false;
+};
+
 int run(const RunOptionsCli& o) {
   const pipeline::LoadedWorkflow w = pipeline::load_campaign(o.workflow);
   std::printf("grainsweep run: campaign %s from %s, %zu nodes, cache %s\n", w.workflow.name.c_str(),
               w.source.c_str(), w.campaign.nodes.size(), o.cache.c_str());
   std::fflush(stdout);
-  pipeline::RunOptions options;
-  options.threads = o.threads;
-  options.stepper_threads = o.stepper_threads;
-  options.interrupt = &g_interrupt;
-  std::signal(SIGINT, on_sigint);
-  std::signal(SIGTERM, on_sigint);
-  pipeline::ConsoleObserver observer(stdout, o.interval, o.quiet);
-  const pipeline::RunReport report =
-      pipeline::run_campaign(w, {o.cache, o.wait}, options, observer);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  const bool interrupted = g_interrupt.load();
-  if (interrupted)
+  pipeline::ConsoleObserver console(stdout, o.interval, o.quiet);
+  RunningNodes observer(console);
+  pipeline::RunReport report;
+  int signal_exit = 0;
+  {
+    // First SIGINT or SIGTERM: stop at the next step boundary after a checkpoint. Second: the
+    // signal's default action.
+    StopOnSignals stop([&observer] { return observer.describe(); });
+    pipeline::RunOptions options;
+    options.threads = o.threads;
+    options.stepper_threads = o.stepper_threads;
+    options.interrupt = stop.flag();
+    report = pipeline::run_campaign(w, {o.cache, o.wait}, options, observer);
+    signal_exit = stop.exit_code();
+  }
+  if (signal_exit != 0)
     std::printf("\ninterrupted: rerun the same command to resume from the checkpoints\n");
   pipeline::print_run_summary(stdout, w.campaign, report);
-  if (interrupted) return 130;
+  if (signal_exit != 0) return signal_exit;
   return report.complete() ? 0 : 1;
 }
 
@@ -66,18 +117,21 @@ void add_run_command(CLI::App& app) {
       "run",
       "Run a campaign (the embedded workflows/demo.json without WORKFLOW), reusing cached "
       "nodes and resuming checkpoints");
-  cmd->add_option("workflow", opt->workflow, "Workflow JSON (docs/workflow-format.md)");
+  cmd->add_option("workflow", opt->workflow, "Workflow JSON (docs/workflow-format.md)")
+      ->check(input_file());
   cmd->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
   cmd->add_option("--threads,-j", opt->threads,
                   "Total threads: concurrent DEM nodes x stepper threads never exceeds it "
-                  "(default: all cores)");
+                  "(default: all cores)")
+      ->check(thread_count());
   cmd->add_option("--stepper-threads", opt->stepper_threads,
                   "Threads per DEM stepper (default 1: run independent DEM nodes side by side)")
-      ->check(CLI::PositiveNumber);
+      ->check(thread_count());
   cmd->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
   cmd->add_flag("--quiet,-q", opt->quiet, "Print only failures and the summary");
   cmd->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(positive_real("an interval", "s", 1e6));
   cmd->callback([opt] {
     const int code = run(*opt);
     std::fflush(stdout);

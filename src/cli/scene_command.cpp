@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/embedded_defaults.hpp"
+#include "cli/option_checks.hpp"
 #include "dem/observe/observables.hpp"
 #include "dem/stepper.hpp"
 #include "io/csv_writer.hpp"
@@ -71,7 +72,11 @@ int run_scene(const SceneOptions& opt) {
   std::unique_ptr<io::ParticleCsv> particle_csv;
   std::unique_ptr<io::WallCsv> wall_csv;
   if (!scene.output.directory.empty()) {
-    std::filesystem::create_directories(scene.output.directory);
+    std::error_code ec;
+    std::filesystem::create_directories(scene.output.directory, ec);
+    if (ec || !std::filesystem::is_directory(scene.output.directory))
+      throw InputError(msg("output.directory: cannot create ", scene.output.directory, " (",
+                           ec ? ec.message() : "a file of that name exists", ")"));
     if (scene.output.particles)
       particle_csv = std::make_unique<io::ParticleCsv>(scene.output.directory + "/particles.csv");
     if (scene.output.walls)
@@ -114,8 +119,9 @@ void add_scene_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("scene",
                                      "Run one DEM scene described in JSON "
                                      "(the embedded default scene without FILE)");
-  cmd->add_option("file", opt->file, "Scene JSON (docs/scene-format.md)");
-  cmd->add_option("--threads,-j", opt->threads, "Worker threads (default: the scene's)");
+  cmd->add_option("file", opt->file, "Scene JSON (docs/scene-format.md)")->check(input_file());
+  cmd->add_option("--threads,-j", opt->threads, "Worker threads (default: the scene's)")
+      ->check(thread_count());
   cmd->add_flag("--quiet,-q", opt->quiet, "Print only the summary");
   cmd->callback([opt] { run_scene(*opt); });
 }

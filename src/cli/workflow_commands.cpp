@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "cli/option_checks.hpp"
 #include "pipeline/exec/console_observer.hpp"
 #include "pipeline/exec/executor.hpp"
 #include "pipeline/report/export.hpp"
@@ -92,21 +93,25 @@ void add_workflow_commands(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* v = app.add_subcommand(
       "validate", "Check a workflow file (docs/workflow-format.md) without running anything");
-  v->add_option("workflow", opt->workflow, "Workflow JSON")->required();
+  v->add_option("workflow", opt->workflow, "Workflow JSON")->required()->check(input_file());
   v->callback([opt] { validate(*opt); });
 
   CLI::App* s = app.add_subcommand(
       "status", "Every node of a campaign with its cache state, key and estimated DEM cost");
-  s->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)");
+  s->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)")
+      ->check(input_file());
   s->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
   s->add_option("--rate", opt->rate, "Bead-steps per second per core for the time estimate")
-      ->capture_default_str();
-  s->add_option("--threads,-j", opt->threads, "Threads for the wall-time estimate");
+      ->capture_default_str()
+      ->check(positive_real("a rate", "bead-steps/s", 1e15));
+  s->add_option("--threads,-j", opt->threads, "Threads for the wall-time estimate")
+      ->check(thread_count());
   s->callback([opt] { status(*opt); });
 
   CLI::App* e = app.add_subcommand(
       "export", "Write a campaign's results (CSV tables, JSON summary, snapshots) from the cache");
-  e->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)");
+  e->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)")
+      ->check(input_file());
   e->add_option("--to", opt->to, "Target directory")->required();
   e->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
   e->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
@@ -118,7 +123,9 @@ void add_workflow_commands(CLI::App& app) {
 
   CLI::App* g = app.add_subcommand(
       "gc", "Remove the cache entries that none of the given workflows references");
-  g->add_option("workflows", opt->workflows, "Workflows whose entries are kept")->required();
+  g->add_option("workflows", opt->workflows, "Workflows whose entries are kept")
+      ->required()
+      ->check(input_file());
   g->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
   g->add_flag("--dry-run", opt->dry_run, "Only report what would be removed");
   g->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");

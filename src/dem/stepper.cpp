@@ -7,8 +7,10 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "core/error.hpp"
+#include "core/threads.hpp"
 #include "dem/contact/air_damping.hpp"
 #include "dem/contact/contact_model.hpp"
 #include "dem/contact/mixing.hpp"
@@ -71,6 +73,28 @@ struct DisplacementMax {
   hi = load_row(record + 4);
 }
 
+/// The longest step a bead may take: half the overlap range a contact accepts on the smallest
+/// bead. Two beads closing by less than that range per step cannot cross it between two force
+/// evaluations, so a contact is either felt or stops the run on its overlap; a longer step could
+/// carry a bead through another unseen.
+Real step_length_limit(const std::vector<PairBead>& beads, Real overlap_limit) {
+  Real r_min = HUGE_VAL;
+  for (const PairBead& b : beads) r_min = std::min(r_min, b.radius);
+  return 0.5 * overlap_limit * r_min;
+}
+
+/// Called only when the displacement bound says a step may have exceeded `limit`: the drift
+/// moved each bead by dt |v| (its record holds the half-step velocity it drifted with), so this
+/// is exact. Returns the first bead beyond the limit, or none.
+[[gnu::cold]] std::optional<std::size_t> bead_stepping_beyond(const std::vector<PairBead>& beads,
+                                                              Real dt, Real limit) {
+  for (std::size_t k = 0; k < beads.size(); ++k) {
+    const Real* v = beads[k].velocity;
+    if (!(dt * std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) <= limit)) return k;
+  }
+  return std::nullopt;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -94,10 +118,14 @@ class ScopedTimer {
 
 Stepper::Stepper(DemState& state, int threads)
     : state_(state),
-      threads_(std::max(1, threads)),
+      threads_(std::clamp(threads, 1, max_worker_threads())),
       isa_(default_pair_kernel_isa()),
       arena_(threads_),
-      reads_done_(std::make_unique<std::atomic<bool>[]>(std::size_t(threads_))) {}
+      reads_done_(std::make_unique<std::atomic<bool>[]>(std::size_t(threads_))) {
+  if (threads != threads_)
+    throw InputError(msg("threads = ", threads, ": expected 1 to ", max_worker_threads(),
+                         " (4 x the hardware threads)"));
+}
 
 void Stepper::set_pair_kernel_isa(PairKernelIsa isa) {
   if (!isa_available(isa))
@@ -254,6 +282,11 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
   const std::size_t n = p.size();
   const Real dt = s.settings.dt;
   const Real half_skin = 0.5 * s.settings.skin, half_margin = 0.5 * s.settings.contact_margin();
+  // Before a drift every bead is within half_margin of its position at the thin list's build
+  // (else the list is rebuilt), so `moved` below exceeds step_check whenever a bead's step
+  // exceeds step_limit.
+  const Real step_limit = step_length_limit(pair_beads_, s.settings.overlap_limit);
+  const Real step_check = step_limit - half_margin;
   std::int64_t done = 0;
   // The first half of step n+1 (kick and drift) only reads bead k's own force, so the bead pass
   // of step n does it while bead k is in cache; `drifted` says it has. The results are the same
@@ -285,6 +318,13 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     const Real moved = std::sqrt(*std::max_element(block_max_candidate_displacement_sq_.begin(),
                                                    block_max_candidate_displacement_sq_.end())) +
                        candidate_rounding_;
+    // Checked before a list build, which would have to place such a bead in its grid.
+    if (moved > step_check)
+      if (const auto k = bead_stepping_beyond(pair_beads_, dt, step_limit)) {
+        store_pair_history();
+        store_bead_state();
+        raise_step_length_error(*k, step_limit);
+      }
     // The bound decides when to look; the exact displacement since the list's build decides
     // the rebuild. That depends on the state alone (not on when the thin list was last built,
     // which a run boundary changes), so a run split in two, or resumed from a checkpoint,
@@ -523,6 +563,18 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
     raise_numerical_error();
   }
 }
+void Stepper::raise_step_length_error(std::size_t k, Real limit) const {
+  const DemState& s = state_;
+  const Particles& p = s.particles;
+  const Real speed = p.velocity[k].norm();
+  throw NumericalError(msg("step ", s.step + 1, " (t = ", s.time + s.settings.dt, " s): bead ", k,
+                           " (id ", p.id[k], "): displacement in one step is ",
+                           speed * s.settings.dt, " m (speed ", speed, " m/s), above the limit ",
+                           limit, " m (half of overlap_limit x the smallest radius): it could pass",
+                           " through another bead unseen; the time step may be too large or the",
+                           " bead's velocity unphysical"));
+}
+
 void Stepper::raise_numerical_error() const {
   const DemState& s = state_;
   const Particles& p = s.particles;

@@ -69,6 +69,8 @@ class Stepper {
   /// Copies the candidates' working history and status back to state_.pairs (see contacts.hpp).
   void store_pair_history();
   void raise_numerical_error() const;
+  /// Bead k drifted further than `limit` [m] in this step.
+  [[noreturn]] void raise_step_length_error(std::size_t k, Real limit) const;
   /// Whether a bead is more than `distance` [m] from its position at the Verlet list's build.
   bool moved_beyond_list(Real distance) const;
 

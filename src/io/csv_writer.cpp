@@ -18,10 +18,11 @@ CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& co
 }
 
 CsvWriter::~CsvWriter() {
-  try {
-    close();
-  } catch (...) {
-  }
+  // Reached without close() only when the run stopped early (an error is unwinding): what was
+  // written is kept for diagnosis, but never under the final name, which promises a whole run.
+  if (closed_) return;
+  out_.close();
+  std::rename(temporary_.c_str(), (path_ + ".partial").c_str());
 }
 
 void CsvWriter::close() {
@@ -30,6 +31,8 @@ void CsvWriter::close() {
   out_.close();
   if (!out_ || std::rename(temporary_.c_str(), path_.c_str()) != 0)
     throw InputError(msg(path_, ": could not finish writing (disk full or no permission?)"));
+  // What an earlier run that stopped early left is superseded by this complete file.
+  std::remove((path_ + ".partial").c_str());
 }
 
 ParticleCsv::ParticleCsv(const std::string& path)

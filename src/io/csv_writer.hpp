@@ -14,7 +14,8 @@ namespace gs::io {
 class CsvWriter {
  public:
   CsvWriter(const std::string& path, const std::vector<std::string>& columns);
-  ~CsvWriter();  ///< closes (and renames) if close() was not called
+  /// Without close() (a run that stopped early) the file is left as "<path>.partial".
+  ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 

@@ -21,6 +21,8 @@ class JsonReader {
  public:
   /// `path` is how the object is named in messages, e.g. "walls.top.motion".
   JsonReader(const Json& object, std::string path);
+  /// The reader keeps a reference to the object: a temporary would be freed under it.
+  JsonReader(Json&& object, std::string path) = delete;
 
   const std::string& path() const { return path_; }
   bool has(const std::string& key) const { return object_.contains(key); }

@@ -1,8 +1,11 @@
 #include "io/scene_json.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <limits>
+#include <unordered_map>
 
+#include "core/threads.hpp"
 #include "dem/build/random_packing.hpp"
 
 namespace gs::io {
@@ -10,6 +13,9 @@ namespace gs::io {
 using namespace gs::dem;
 
 Json read_json_file(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(msg(file, " is a directory, expected a JSON file"));
   std::ifstream in(file);
   if (!in) throw InputError(msg(file, ": cannot open the file for reading"));
   try {
@@ -84,9 +90,13 @@ void parse_wall(JsonReader& r, Wall& w, bool top, Real t0) {
 }
 
 void parse_particles(const Json& list, const std::string& path, DemState& s) {
+  std::unordered_map<std::int64_t, std::size_t> index_of_id;
   for (std::size_t k = 0; k < list.size(); ++k) {
     JsonReader b(list[k], msg(path, "[", k, "]"));
     const auto id = b.integer("id", std::int64_t(k), 0, std::numeric_limits<std::int64_t>::max());
+    // Outputs and error messages name beads by id: two beads with one id cannot be told apart.
+    if (const auto [at, fresh] = index_of_id.emplace(id, k); !fresh)
+      b.fail("id", msg(id), msg("an id no other bead has (", path, "[", at->second, "] has it)"));
     const Real radius = b.positive_number("radius", std::nullopt);
     if (!b.has("position")) b.fail("position", "nothing", "an array of 3 numbers (required)");
     const Vec3 x = b.vec3("position", Vec3::Zero());
@@ -110,6 +120,15 @@ void parse_generator(JsonReader& g, DemState& s) {
   spec.seed = std::uint64_t(g.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   spec.y_low = g.number("y_low", s.walls[0].y);
   spec.y_high = g.number("y_high", s.walls[1].y);
+  // Beads inserted outside the walls would fail the first step: the range is an input error.
+  const std::string between =
+      msg("a height between the walls, in [", s.walls[0].y, ", ", s.walls[1].y, "] m");
+  if (spec.y_low < s.walls[0].y || spec.y_low > s.walls[1].y)
+    g.fail("y_low", msg(spec.y_low), between);
+  if (spec.y_high < s.walls[0].y || spec.y_high > s.walls[1].y)
+    g.fail("y_high", msg(spec.y_high), between);
+  if (!(spec.y_high > spec.y_low))
+    g.fail("y_high", msg(spec.y_high), msg("a value above y_low = ", spec.y_low));
   g.finish();
   insert_random_packing(s, spec);
 }
@@ -131,6 +150,8 @@ Scene parse_scene(const Json& document) {
   s.settings.skin = root.positive_number("skin", s.settings.skin);
   s.settings.gravity = root.vec3("gravity", s.settings.gravity);
   s.settings.overlap_limit = root.positive_number("overlap_limit", s.settings.overlap_limit);
+  if (s.settings.overlap_limit > 1)
+    root.fail("overlap_limit", msg(s.settings.overlap_limit), "a fraction of the radius in (0, 1]");
   s.time = root.number("start_time", 0);
 
   auto walls = root.object("walls", false);
@@ -159,7 +180,7 @@ Scene parse_scene(const Json& document) {
     scene.steps = root.required_integer("steps", 0, std::numeric_limits<std::int64_t>::max());
   else
     scene.steps = std::llround((root.required_number("end_time", s.time) - s.time) / s.settings.dt);
-  scene.threads = int(root.integer("threads", 1, 1, 1024));
+  scene.threads = int(root.integer("threads", 1, 1, max_worker_threads()));
   if (auto out = root.object("output")) {
     scene.output.directory = out->string("directory", "");
     scene.output.every = out->integer("every", 0, 0, std::numeric_limits<std::int64_t>::max());

@@ -29,3 +29,18 @@ grainsweep_add_test(NAME validation_numerical_safety LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_numerical_safety.cpp)
 grainsweep_add_test(NAME validation_bead_order LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_bead_order.cpp)
+
+# Numerical-stability stress suite (docs/stability.md): one binary, StabilityQuick.* in the default
+# suite (label validation), StabilityHeavy.* (label stability, minutes) only when configured with
+# -DGRAINSWEEP_STABILITY_SUITE=ON, then run with `ctest --test-dir build -L stability`.
+option(GRAINSWEEP_STABILITY_SUITE "Register the heavy stability cases (ctest label stability)" OFF)
+add_executable(validation_stability test_stability.cpp)
+target_link_libraries(validation_stability PRIVATE grainsweep_protocols GTest::gtest_main)
+target_compile_definitions(validation_stability PRIVATE
+  GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(validation_stability TEST_FILTER "StabilityQuick.*"
+  PROPERTIES LABELS validation DISCOVERY_TIMEOUT 120)
+if(GRAINSWEEP_STABILITY_SUITE)
+  gtest_discover_tests(validation_stability TEST_FILTER "StabilityHeavy.*"
+    PROPERTIES LABELS stability TIMEOUT 3600 DISCOVERY_TIMEOUT 120)
+endif()

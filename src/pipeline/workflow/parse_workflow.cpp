@@ -231,7 +231,9 @@ std::vector<Real> parse_frequencies(JsonReader& parent) {
   const Json& v = parent.raw("frequencies");
   const std::string path = parent.child_path("frequencies");
   if (v.is_array()) {
-    JsonReader wrap(Json{{"frequencies", v}}, parent.path());
+    // The reader refers to `wrapped`, which must outlive it.
+    const Json wrapped = {{"frequencies", v}};
+    JsonReader wrap(wrapped, parent.path());
     std::vector<Real> out =
         number_list(wrap, "frequencies", {}, 1, positive, "a positive angular frequency in rad/s");
     require_increasing(wrap, "frequencies", out, "angular frequencies");

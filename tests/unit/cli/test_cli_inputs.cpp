@@ -1,0 +1,238 @@
+// The front door of the grainsweep binary: every option and scene field outside its stated
+// range is refused before anything runs, as an input error (exit status 2) whose message names
+// the option or JSON path, the value and the range; blow-ups stop as numerical errors (status
+// 3); nothing hangs (each command runs under a time limit and a hang fails the test).
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "io/hdf5/checkpoint.hpp"
+
+extern char** environ;
+
+namespace gs::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int status = -1;  ///< exit status, 128 + signal when killed by one
+  bool timed_out = false;
+  double seconds = 0;
+  std::string output;  ///< stdout and stderr
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs the binary with `args` in `dir`, killing it (and reporting a time-out) after `limit_s`.
+Outcome run_cli(const std::vector<std::string>& args, const std::string& dir, double limit_s = 20) {
+  const std::string log = dir + "/cli-log.txt";
+  fs::remove(log);
+  std::vector<std::string> all = {GS_GRAINSWEEP_BIN};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = -1;
+  const auto start = std::chrono::steady_clock::now();
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  Outcome out;
+  if (rc != 0) return out;
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (out.seconds > limit_s) {
+      out.timed_out = true;
+      ::kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  out.output = read_text(log);
+  return out;
+}
+
+class CliInputs : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::string(GS_BINARY_DIR) + "/test-output/cli/" +
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ + "/a-directory");
+  }
+  std::string file(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ + "/" + name) << text;
+    return dir_ + "/" + name;
+  }
+  /// A prepared-sample checkpoint (two beads at rest) for the protocol commands.
+  std::string sample() {
+    dem::DemState s;
+    s.box = dem::PeriodicBox(2e-3, 2e-3);
+    s.walls[1].y = 2e-3;
+    s.particles.add(0, 3e-4, s.material.density, Vec3(0.5e-3, 1e-3, 1e-3));
+    s.particles.add(1, 3e-4, s.material.density, Vec3(1.5e-3, 1e-3, 1e-3));
+    io::write_checkpoint(dir_ + "/sample.h5", s, nlohmann::json::object());
+    return dir_ + "/sample.h5";
+  }
+  /// A scene of two beads between fixed walls, with `beads` as its particle list.
+  std::string scene(const std::string& name, const std::string& beads,
+                    const std::string& extra = "") {
+    return file(name, R"({"box": {"lx": 2e-3, "lz": 2e-3},
+      "walls": {"bottom": {"y": 0}, "top": {"y": 2e-3}}, "particles": )" +
+                          beads + R"(, "steps": 200)" + extra + "}");
+  }
+  /// Expects an input error (status 2) that names every part in `parts`, reached at once.
+  void expect_refused(const std::vector<std::string>& args,
+                      std::initializer_list<std::string> parts) {
+    const Outcome o = run_cli(args, dir_);
+    std::string command;
+    for (const auto& a : args) command += " " + a;
+    EXPECT_FALSE(o.timed_out) << command << ": still running after " << o.seconds << " s";
+    EXPECT_EQ(o.status, 2) << command << ":\n" << o.output;
+    EXPECT_NE(o.output.find("input error"), std::string::npos) << command << ":\n" << o.output;
+    for (const std::string& p : parts)
+      EXPECT_NE(o.output.find(p), std::string::npos) << command << ": '" << p << "' is not in:\n"
+                                                     << o.output;
+    EXPECT_LT(o.seconds, 10) << command << ": refused only after the work";
+  }
+  std::string dir_;
+};
+
+const char* kTwoBeads = R"([{"id": 0, "radius": 3e-4, "position": [0.5e-3, 1e-3, 1e-3]},
+                            {"id": 1, "radius": 3e-4, "position": [1.5e-3, 1e-3, 1e-3]}])";
+
+TEST_F(CliInputs, ThreadCountsOutsideOneToFourPerHardwareThreadAreRefused) {
+  for (const char* n : {"0", "-1", "100000"}) {
+    expect_refused({"run", "--threads", n}, {"--threads", n, "thread count in [1, "});
+    expect_refused({"scene", "-j", n}, {"--threads", n, "thread count"});
+    expect_refused({"protocol", "prepare", "--threads", n}, {"--threads", n, "thread count"});
+  }
+  expect_refused({"run", "--stepper-threads", "0"}, {"--stepper-threads", "0"});
+  expect_refused({"scene", scene("threads.json", kTwoBeads, R"(, "threads": 100000)")},
+                 {"threads", "100000", "expected an integer in [1, "});
+}
+
+TEST_F(CliInputs, NumbersOutsideTheirRangeAreRefusedBeforeAnythingRuns) {
+  expect_refused({"protocol", "prepare", "--stress", "nan"}, {"--stress", "nan", "(0, "});
+  expect_refused({"protocol", "prepare", "--stress", "inf"}, {"--stress", "inf"});
+  expect_refused({"protocol", "prepare", "--stress", "-1"}, {"--stress", "-1", "Pa"});
+  expect_refused({"protocol", "prepare", "--perturbation-time", "-1"},
+                 {"--perturbation-time", "-1", "[0, "});
+  expect_refused({"protocol", "prepare", "--seed", "-1"}, {"--seed", "-1", "integer in [0, "});
+  expect_refused({"protocol", "prepare", "--beads", "0"}, {"--beads", "0"});
+  expect_refused({"run", "--progress-interval", "-1"}, {"--progress-interval", "-1"});
+  expect_refused({"status", "--rate", "0"}, {"--rate", "0"});
+  const std::string s = sample();
+  expect_refused({"protocol", "cycles", s, "--transit-times", "-1"}, {"--transit-times", "-1"});
+  expect_refused({"protocol", "sweep", s, "--amplitude", "-1"}, {"--amplitude", "-1", "m"});
+  expect_refused({"protocol", "sweep", s, "--count", "0"}, {"--count", "0"});
+  expect_refused({"protocol", "sweep", s, "--friction", "-0.5"}, {"--friction", "-0.5"});
+  expect_refused({"protocol", "sweep", s, "--stress", "-1"}, {"--stress", "-1"});
+  expect_refused({"protocol", "sweep", s, "--from", "3e5", "--to", "1e5"},
+                 {"--to", "above --from"});
+  expect_refused({"protocol", "sweep", s, "--periods", "10", "--averaging", "20"},
+                 {"--averaging", "at most --periods"});
+}
+
+TEST_F(CliInputs, OutputPathsAreCheckedBeforeTheWork) {
+  expect_refused({"protocol", "prepare", "-o", "nodir/x.h5"}, {"--out", "nodir", "does not exist"});
+  expect_refused({"protocol", "prepare", "-o", dir_ + "/a-directory"},
+                 {"--out", "a-directory is a directory"});
+  expect_refused({"protocol", "prepare", "--records", "nodir/r.h5"}, {"--records", "nodir"});
+  const std::string s = sample();
+  expect_refused({"protocol", "sweep", s, "--records", "nodir/r.h5"}, {"--records", "nodir"});
+  file("a-file", "x");
+  expect_refused({"scene", scene("out.json", kTwoBeads,
+                                 R"(, "output": {"directory": ")" + dir_ + "/a-file/out\"}")},
+                 {"output.directory"});
+}
+
+TEST_F(CliInputs, ADirectoryGivenForAFileIsNamed) {
+  const std::string d = dir_ + "/a-directory";
+  expect_refused({"scene", d}, {d + " is a directory"});
+  expect_refused({"validate", d}, {d + " is a directory"});
+  expect_refused({"run", d}, {d + " is a directory"});
+  expect_refused({"protocol", "sweep", d}, {d + " is a directory"});
+  expect_refused({"protocol", "records", d}, {d + " is a directory"});
+}
+
+TEST_F(CliInputs, SceneFieldsAreChecked) {
+  expect_refused({"scene", scene("duplicate.json",
+                                 R"([{"id": 4, "radius": 3e-4, "position": [0.5e-3, 1e-3, 1e-3]},
+                                     {"id": 4, "radius": 3e-4, "position": [1.5e-3, 1e-3, 1e-3]}])")},
+                 {"particles[1].id", "4", "particles[0] has it"});
+  expect_refused({"scene", file("generator.json", R"({"box": {"lx": 2e-3, "lz": 2e-3},
+      "walls": {"bottom": {"y": 0}, "top": {"y": 2e-3}},
+      "generator": {"type": "random", "count": 3, "y_high": 3e-3}, "steps": 10})")},
+                 {"generator.y_high", "between the walls"});
+  expect_refused({"scene", scene("limit.json", kTwoBeads, R"(, "overlap_limit": 2)")},
+                 {"overlap_limit", "(0, 1]"});
+}
+
+TEST_F(CliInputs, BeadsTooFastToBeSteppedStopWithANumericalError) {
+  // 1e150 m/s, and 1e6 m/s towards another bead (0.08 m a step: through it unseen); both ran
+  // 200 steps without an error before the step length was checked.
+  for (const char* speed : {"1e150", "1e6", "400"}) {
+    const std::string beads =
+        std::string(
+            R"([{"id": 0, "radius": 3e-4, "position": [0.5e-3, 1e-3, 1e-3], "velocity": [)") +
+        speed + R"(, 0, 0]}, {"id": 1, "radius": 3e-4, "position": [1.5e-3, 1e-3, 1e-3]}])";
+    const Outcome o = run_cli({"scene", scene("fast.json", beads)}, dir_);
+    EXPECT_FALSE(o.timed_out);
+    EXPECT_EQ(o.status, 3) << speed << ":\n" << o.output;
+    for (const char* part : {"step 1 ", "bead 0 (id 0)", "displacement in one step"})
+      EXPECT_NE(o.output.find(part), std::string::npos) << speed << ":\n" << o.output;
+  }
+}
+
+TEST_F(CliInputs, ASceneStoppedByAnErrorLeavesNoFileUnderItsFinalName) {
+  // Two beads placed half a radius into each other stop at step 1 (overlap above the limit).
+  const std::string beads = R"([{"id": 0, "radius": 3e-4, "position": [0.7e-3, 1e-3, 1e-3]},
+                                {"id": 1, "radius": 3e-4, "position": [1.0e-3, 1e-3, 1e-3]}])";
+  const std::string out = dir_ + "/out";
+  const Outcome o = run_cli(
+      {"scene", scene("overlap.json", beads, R"(, "output": {"directory": ")" + out + "\"}")},
+      dir_);
+  EXPECT_EQ(o.status, 3) << o.output;
+  EXPECT_FALSE(fs::exists(out + "/particles.csv"));
+  EXPECT_FALSE(fs::exists(out + "/walls.csv"));
+  EXPECT_TRUE(fs::exists(out + "/particles.csv.partial"));  // kept for diagnosis
+  // A complete run writes the final names (and drops the earlier run's partial files).
+  const Outcome ok = run_cli(
+      {"scene", scene("fine.json", kTwoBeads, R"(, "output": {"directory": ")" + out + "\"}")},
+      dir_);
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  EXPECT_TRUE(fs::exists(out + "/particles.csv"));
+  EXPECT_TRUE(fs::exists(out + "/walls.csv"));
+  EXPECT_FALSE(fs::exists(out + "/particles.csv.partial"));
+}
+
+}  // namespace
+}  // namespace gs::cli
