@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "pipeline/campaign_run.hpp"
 #include "pipeline/exec/console_observer.hpp"
+#include "pipeline/workflow/parse_workflow.hpp"
 
 namespace gs::cli {
 
@@ -86,6 +87,8 @@ int run(const RunOptionsCli& o) {
   const pipeline::LoadedWorkflow w = pipeline::load_campaign(o.workflow);
   std::printf("grainsweep run: campaign %s from %s, %zu nodes, cache %s\n", w.workflow.name.c_str(),
               w.source.c_str(), w.campaign.nodes.size(), o.cache.c_str());
+  if (const std::string warning = pipeline::time_step_warning(w.workflow); !warning.empty())
+    std::printf("warning: %s\n", warning.c_str());
   std::fflush(stdout);
   pipeline::ConsoleObserver console(stdout, o.interval, o.quiet);
   RunningNodes observer(console);

@@ -7,6 +7,7 @@
 
 #include "cli/embedded_defaults.hpp"
 #include "cli/option_checks.hpp"
+#include "dem/integrate/time_step_rule.hpp"
 #include "dem/observe/observables.hpp"
 #include "dem/stepper.hpp"
 #include "io/csv_writer.hpp"
@@ -68,6 +69,9 @@ int run_scene(const SceneOptions& opt) {
   std::printf("  %zu beads, box %.4e x %.4e m, dt = %.3e s, %lld steps, %d thread(s)\n",
               s.particles.size(), s.box.lx(), s.box.lz(), s.settings.dt,
               static_cast<long long>(scene.steps), threads);
+  if (const auto rule = dem::time_step_rule(s))
+    if (const std::string w = dem::time_step_warning(s.settings.dt, *rule); !w.empty())
+      std::printf("warning: %s\n", w.c_str());
 
   std::unique_ptr<io::ParticleCsv> particle_csv;
   std::unique_ptr<io::WallCsv> wall_csv;

@@ -15,6 +15,7 @@
 #include "pipeline/report/gc.hpp"
 #include "pipeline/report/status.hpp"
 #include "pipeline/store/cache_lock.hpp"
+#include "pipeline/workflow/parse_workflow.hpp"
 #include "pipeline/workflow/workflow_source.hpp"
 
 namespace gs::cli {
@@ -40,6 +41,8 @@ void validate(const Options& o) {
   for (const auto& n : w.campaign.nodes) sweeps += n.kind == pipeline::StageKind::sweep;
   std::printf("%s: valid; campaign %s expands into %zu nodes (%zu sweeps)\n", w.source.c_str(),
               w.workflow.name.c_str(), w.campaign.nodes.size(), sweeps);
+  if (const std::string warning = pipeline::time_step_warning(w.workflow); !warning.empty())
+    std::printf("warning: %s\n", warning.c_str());
 }
 
 void status(const Options& o) {

@@ -7,6 +7,7 @@
 
 #include "core/threads.hpp"
 #include "dem/build/random_packing.hpp"
+#include "dem/integrate/time_step_rule.hpp"
 
 namespace gs::io {
 
@@ -173,6 +174,8 @@ Scene parse_scene(const Json& document) {
     parse_generator(*generator, s);
   }
 
+  if (const auto rule = time_step_rule(s); rule && s.settings.dt > rule->refused())
+    root.fail("dt", seconds_text(s.settings.dt), time_step_limit_text(*rule));
   if (root.has("steps") == root.has("end_time"))
     root.fail("steps", root.has("steps") ? "both steps and end_time" : "neither",
               "exactly one of \"steps\" and \"end_time\"");

@@ -14,9 +14,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <optional>
+#include <string>
 
+#include "core/error.hpp"
 #include "dem/material.hpp"
+#include "dem/state/dem_state.hpp"
 
 namespace gs::dem {
 
@@ -44,6 +49,39 @@ inline TimeStepRule time_step_rule(const Material& material, Real smallest_radiu
       material.friction > 0 ? 7.0 * rule.tangential_stiffness / rule.smallest_mass : 0;
   rule.critical = 2.0 / std::sqrt(std::max(w_n2, w_t2));
   return rule;
+}
+
+/// The rule for a state's beads; none for a state without beads.
+inline std::optional<TimeStepRule> time_step_rule(const DemState& s) {
+  const std::vector<Real>& r = s.particles.radius;
+  if (r.empty()) return std::nullopt;
+  return time_step_rule(s.material, *std::min_element(r.begin(), r.end()),
+                        s.settings.overlap_limit);
+}
+
+/// A time in a message, to 4 significant digits (the rule is not more precise than that).
+inline std::string seconds_text(Real t) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g s", t);
+  return buffer;
+}
+
+/// What a refusal of `dt` says it expected.
+inline std::string time_step_limit_text(const TimeStepRule& rule) {
+  return msg("a time step of at most ", seconds_text(rule.refused()),
+             " (2 dt_c; dt_c = ", seconds_text(rule.critical),
+             " is velocity Verlet's stability limit for a contact of the smallest beads at the "
+             "overlap limit, docs/stability.md; steps above ",
+             seconds_text(rule.safe()), " are accepted with a warning)");
+}
+
+/// A warning for a step above the safe one (empty when dt is within it).
+inline std::string time_step_warning(Real dt, const TimeStepRule& rule) {
+  if (!(dt > rule.safe())) return "";
+  return msg("dt = ", dt, " s is above the safe time step ", rule.safe(),
+             " s = dt_c / 2 (dt_c = ", rule.critical,
+             " s, docs/stability.md): contacts between the smallest beads may be integrated "
+             "inaccurately or blow up");
 }
 
 }  // namespace gs::dem

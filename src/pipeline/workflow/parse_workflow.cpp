@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "dem/integrate/time_step_rule.hpp"
 #include "io/scene_json.hpp"
 
 namespace gs::pipeline {
@@ -403,7 +404,17 @@ void parse_analysis(JsonReader& r, AnalysisSpec& a) {
   r.finish();
 }
 
+dem::TimeStepRule samples_time_step_rule(const protocols::PackingParams& p) {
+  return dem::time_step_rule(p.material, std::min(p.radius_small, p.radius_large),
+                             p.settings.overlap_limit);
+}
+
 }  // namespace
+
+std::string time_step_warning(const Workflow& w) {
+  const protocols::PackingParams& p = w.samples.packing;
+  return dem::time_step_warning(p.settings.dt, samples_time_step_rule(p));
+}
 
 std::vector<Real> log_spaced(Real from, Real to, int count) {
   GS_ASSERT(count >= 2 && from > 0 && to > from);
@@ -429,6 +440,13 @@ Workflow parse_workflow(const io::Json& document, const std::string& fallback_na
       parse_samples(*s, w.samples);
     else
       w.samples.stresses = log_spaced(1e4, 1.438e6, 10);
+  }
+  {
+    const protocols::PackingParams& p = w.samples.packing;
+    const dem::TimeStepRule rule = samples_time_step_rule(p);
+    if (p.settings.dt > rule.refused())
+      throw InputError(msg("integration.dt: found ", dem::seconds_text(p.settings.dt),
+                           ", expected ", dem::time_step_limit_text(rule)));
   }
   if (auto p = root.object("preparation")) parse_preparation(*p, w.preparation);
   if (auto c = root.object("cycles")) parse_cycles(*c, w.cycles);

@@ -18,6 +18,10 @@ Workflow parse_workflow(const io::Json& document, const std::string& fallback_na
 /// Reads `file` (a JSON syntax error names the file, line and column) and parses it.
 Workflow load_workflow(const std::string& file);
 
+/// A warning when integration.dt is above the safe time step of the samples' smallest beads
+/// (dem/integrate/time_step_rule.hpp; far above it parse_workflow refuses); empty otherwise.
+std::string time_step_warning(const Workflow& workflow);
+
 /// The document of a workflow file, for commands that need both (run reports the file).
 io::Json read_workflow_json(const std::string& file);
 

@@ -194,6 +194,13 @@ TEST_F(CliInputs, SceneFieldsAreChecked) {
                  {"generator.y_high", "between the walls"});
   expect_refused({"scene", scene("limit.json", kTwoBeads, R"(, "overlap_limit": 2)")},
                  {"overlap_limit", "(0, 1]"});
+  // The time-step rule (docs/stability.md): refused far above it, warned above it.
+  expect_refused({"scene", scene("dt.json", kTwoBeads, R"(, "dt": 1e-6)")},
+                 {"dt", "1e-06 s", "at most"});
+  const Outcome warned =
+      run_cli({"scene", scene("dt-warn.json", kTwoBeads, R"(, "dt": 1.5e-7)")}, dir_);
+  EXPECT_EQ(warned.status, 0) << warned.output;
+  EXPECT_NE(warned.output.find("warning: dt = "), std::string::npos) << warned.output;
 }
 
 TEST_F(CliInputs, BeadsTooFastToBeSteppedStopWithANumericalError) {

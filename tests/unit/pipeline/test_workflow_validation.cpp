@@ -123,6 +123,15 @@ TEST(WorkflowValidation, TypesRangesAndNamesAreChecked) {
       {"sweeps[0].samples_per_period", "2"});
 }
 
+TEST(WorkflowValidation, TimeStepFarAboveTheRuleIsRefusedAndAboveItWarned) {
+  // docs/stability.md: dt_c = 2.0e-7 s for the paper's glass and smallest radius 0.3 mm.
+  expect_mentions(refusal(json::parse(R"({"integration": {"dt": 1e-6}})")),
+                  {"integration.dt", "1e-06 s", "at most", "docs/stability.md"});
+  const Workflow warned = parse_workflow(json::parse(R"({"integration": {"dt": 1.5e-7}})"));
+  EXPECT_NE(time_step_warning(warned).find("above the safe time step"), std::string::npos);
+  EXPECT_EQ(time_step_warning(parse_workflow(json::object())), "");
+}
+
 TEST(WorkflowValidation, ShippedWorkflowsAreValid) {
   for (const char* name : {"demo.json", "paper.json"}) {
     const std::string file = std::string(GS_SOURCE_DIR) + "/workflows/" + name;
