@@ -118,6 +118,22 @@ CLI::Validator output_file() {
   return CLI::Validator([](std::string& path) { return output_file_problem(path); }, "FILE");
 }
 
+CLI::Validator output_directory() {
+  return CLI::Validator(
+      [](std::string& path) -> std::string {
+        if (path.empty()) return "found an empty path, expected a directory";
+        std::error_code ec;
+        fs::path at = fs::absolute(path, ec);
+        if (fs::exists(at, ec) && !fs::is_directory(at, ec))
+          return msg(path, " is a file, expected a directory");
+        while (!at.empty() && !fs::exists(at, ec)) at = at.parent_path();
+        if (!fs::is_directory(at, ec) || ::access(at.c_str(), W_OK | X_OK) != 0)
+          return msg(path, ": cannot be created (", at.string(), " is not a writable directory)");
+        return "";
+      },
+      "DIR");
+}
+
 void require_output_file(const std::string& path, const std::string& option) {
   const std::string problem = output_file_problem(path);
   if (!problem.empty()) throw InputError(msg(option, ": ", problem));

@@ -25,6 +25,9 @@ CLI::Validator input_file();
 /// A file the command can create: its directory exists and is writable, and the path is not a
 /// directory. Checked before any work starts, so a long run cannot fail at its last write.
 CLI::Validator output_file();
+/// A directory the command may create: not an existing file, and its nearest existing parent
+/// is a writable directory.
+CLI::Validator output_directory();
 /// The same check for a path the command derives from other options (e.g. the records file
 /// beside a sample): throws InputError naming `option` when `path` cannot be written.
 void require_output_file(const std::string& path, const std::string& option);

@@ -115,7 +115,7 @@ void add_workflow_commands(CLI::App& app) {
       "export", "Write a campaign's results (CSV tables, JSON summary, snapshots) from the cache");
   e->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)")
       ->check(input_file());
-  e->add_option("--to", opt->to, "Target directory")->required();
+  e->add_option("--to", opt->to, "Target directory")->required()->check(output_directory());
   e->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
   e->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
   e->callback([opt] {

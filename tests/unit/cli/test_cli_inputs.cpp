@@ -3,25 +3,17 @@
 // the option or JSON path, the value and the range; blow-ups stop as numerical errors (status
 // 3); nothing hangs (each command runs under a time limit and a hang fails the test).
 
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "../pipeline/run_helpers.hpp"
 #include "io/hdf5/checkpoint.hpp"
-
-extern char** environ;
 
 namespace gs::cli {
 namespace {
@@ -35,47 +27,31 @@ struct Outcome {
   std::string output;  ///< stdout and stderr
 };
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Runs the binary with `args` in `dir`, killing it (and reporting a time-out) after `limit_s`.
-Outcome run_cli(const std::vector<std::string>& args, const std::string& dir, double limit_s = 20) {
+/// Runs the binary with `args`, killing it (and reporting a time-out) after `limit_s`.
+Outcome run_cli(const std::vector<std::string>& args, const std::string& dir,
+                double limit_s = 20) {
   const std::string log = dir + "/cli-log.txt";
   fs::remove(log);
-  std::vector<std::string> all = {GS_GRAINSWEEP_BIN};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, dir.c_str());
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
-  const auto start = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
   Outcome out;
-  if (rc != 0) return out;
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const pid_t pid = pipeline::test::spawn_grainsweep(args, log);
+  if (pid <= 0) return out;
   int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (out.seconds > limit_s) {
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (elapsed() > limit_s) {
       out.timed_out = true;
       ::kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
+      ::waitpid(pid, &status, 0);
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  out.output = read_text(log);
+  out.seconds = elapsed();
+  out.output = pipeline::test::read_file(log);
   return out;
 }
 
@@ -169,6 +145,7 @@ TEST_F(CliInputs, OutputPathsAreCheckedBeforeTheWork) {
   const std::string s = sample();
   expect_refused({"protocol", "sweep", s, "--records", "nodir/r.h5"}, {"--records", "nodir"});
   file("a-file", "x");
+  expect_refused({"export", "--to", dir_ + "/a-file"}, {"--to", "a-file is a file"});
   expect_refused({"scene", scene("out.json", kTwoBeads,
                                  R"(, "output": {"directory": ")" + dir_ + "/a-file/out\"}")},
                  {"output.directory"});

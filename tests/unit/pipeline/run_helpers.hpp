@@ -108,6 +108,19 @@ inline std::string read_file(const std::string& path) {
   return s.str();
 }
 
+/// A sweep checkpoint exists under cache/partial (progress.json of stage "sweep").
+inline bool sweep_checkpoint_exists(const std::string& cache) {
+  std::error_code ec;
+  for (auto it = std::filesystem::directory_iterator(cache + "/partial", ec);
+       !ec && it != std::filesystem::end(it); it.increment(ec)) {
+    const std::string progress = read_file(it->path().string() + "/progress.json");
+    if (progress.find("\"sweep\"") != std::string::npos &&
+        std::filesystem::exists(it->path().string() + "/checkpoint.h5"))
+      return true;
+  }
+  return false;
+}
+
 /// Every regular file under `dir`, as relative paths.
 inline std::set<std::string> files_under(const std::string& dir) {
   std::set<std::string> out;

@@ -79,9 +79,11 @@ std::vector<std::pair<Example, json>> table_values() {
   std::string section;
   for (std::size_t k = 0; k < lines.size(); ++k) {
     std::smatch m;
-    if (lines[k].rfind("## Top level", 0) == 0) section = "";
+    // Key tables sit under "## Top level" and the "### `section`" headings; other "## "
+    // sections are prose (their tables name keys by full path, not by value).
+    if (lines[k].rfind("## ", 0) == 0) section = lines[k] == "## Top level" ? "" : "-";
     if (std::regex_search(lines[k], m, section_heading)) section = m[1];
-    if (!std::regex_search(lines[k], m, row)) continue;
+    if (section == "-" || !std::regex_search(lines[k], m, row)) continue;
     const std::string key = m[1], cells = m[2];
     for (auto q = std::sregex_iterator(cells.begin(), cells.end(), quoted);
          q != std::sregex_iterator(); ++q) {

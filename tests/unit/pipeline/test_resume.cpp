@@ -14,19 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A sweep checkpoint exists under cache/partial (progress.json of stage "sweep").
-bool sweep_checkpoint_exists(const std::string& cache) {
-  std::error_code ec;
-  for (auto it = fs::directory_iterator(cache + "/partial", ec); !ec && it != fs::end(it);
-       it.increment(ec)) {
-    const std::string progress = test::read_file(it->path().string() + "/progress.json");
-    if (progress.find("\"sweep\"") != std::string::npos &&
-        fs::exists(it->path().string() + "/checkpoint.h5"))
-      return true;
-  }
-  return false;
-}
-
 class Resume : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -61,7 +48,7 @@ TEST_F(Resume, KilledMidSweepResumesBitwise) {
   const std::string cache = dir_ + "/killed";
   const pid_t pid = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_);
   ASSERT_GT(pid, 0);
-  ASSERT_TRUE(test::wait_until(pid, [&] { return sweep_checkpoint_exists(cache); }))
+  ASSERT_TRUE(test::wait_until(pid, [&] { return test::sweep_checkpoint_exists(cache); }))
       << "the run ended before its first sweep checkpoint; see " << log_;
   ::kill(pid, SIGKILL);
   EXPECT_EQ(test::wait_child(pid), 128 + SIGKILL);
@@ -88,7 +75,7 @@ TEST_F(Resume, InterruptStopsCleanlyAndResumesBitwise) {
   const std::string first_log = dir_ + "/first.txt";
   const pid_t pid = test::spawn_grainsweep({"run", workflow_, "--cache", cache}, first_log);
   ASSERT_GT(pid, 0);
-  ASSERT_TRUE(test::wait_until(pid, [&] { return sweep_checkpoint_exists(cache); }));
+  ASSERT_TRUE(test::wait_until(pid, [&] { return test::sweep_checkpoint_exists(cache); }));
   ::kill(pid, SIGINT);
   EXPECT_EQ(test::wait_child(pid), 130) << test::read_file(first_log);
   EXPECT_NE(test::read_file(first_log).find("checkpoint kept"), std::string::npos)

@@ -17,17 +17,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool sweep_checkpoint_exists(const std::string& cache) {
-  std::error_code ec;
-  for (auto it = fs::directory_iterator(cache + "/partial", ec); !ec && it != fs::end(it);
-       it.increment(ec))
-    if (test::read_file(it->path().string() + "/progress.json").find("\"sweep\"") !=
-            std::string::npos &&
-        fs::exists(it->path().string() + "/checkpoint.h5"))
-      return true;
-  return false;
-}
-
 TEST(Signals, SigtermStopsAtACheckpointWithStatus143AndResumes) {
   const std::string dir = test::fresh_dir("SigtermStops");
   nlohmann::json doc = test::tiny_workflow();
@@ -37,7 +26,7 @@ TEST(Signals, SigtermStopsAtACheckpointWithStatus143AndResumes) {
   const std::string cache = dir + "/cache", log = dir + "/first.txt";
   const pid_t pid = test::spawn_grainsweep({"run", workflow, "--cache", cache}, log);
   ASSERT_GT(pid, 0);
-  ASSERT_TRUE(test::wait_until(pid, [&] { return sweep_checkpoint_exists(cache); }))
+  ASSERT_TRUE(test::wait_until(pid, [&] { return test::sweep_checkpoint_exists(cache); }))
       << test::read_file(log);
   ::kill(pid, SIGTERM);
   EXPECT_EQ(test::wait_child(pid), 143) << test::read_file(log);
