@@ -41,17 +41,17 @@ std::string numerical_error_of(dem::DemState& s, std::int64_t steps) {
   return ::testing::AssertionFailure() << "\"" << text << "\" does not mention \"" << part << "\"";
 }
 
-TEST(NumericalSafety, TimeStepFarTooLargeStopsOnTheOverlap) {
-  // 1 m/s towards each other with dt = 5e-5 s (the contact lasts 2e-6 s): the first step already
-  // overlaps by ~90 um, far above 0.1 R.
+TEST(NumericalSafety, TimeStepFarTooLargeStopsAtTheFirstStep) {
+  // 1 m/s towards each other with dt = 5e-5 s (the contact lasts 2e-6 s): each bead moves 50 um
+  // in the first step, more than half the overlap range it may cross in one (0.5 x 0.1 R), so
+  // the step is refused before the beads can overlap by ~90 um or pass through each other.
   dem::DemState s = box_with_walls(5e-5);
   s.particles.add(10, kRadius, s.material.density, Vec3(0.7e-3, 1e-3, 1e-3), Vec3(1, 0, 0));
   s.particles.add(11, kRadius, s.material.density, Vec3(1.31e-3, 1e-3, 1e-3), Vec3(-1, 0, 0));
   const std::string m = numerical_error_of(s, 10);
   EXPECT_TRUE(mentions(m, "step 1 "));
   EXPECT_TRUE(mentions(m, "bead 0 (id 10)"));
-  EXPECT_TRUE(mentions(m, "bead 1 (id 11)"));
-  EXPECT_TRUE(mentions(m, "overlap"));
+  EXPECT_TRUE(mentions(m, "displacement in one step"));
   EXPECT_TRUE(mentions(m, "time step"));
 }
 
@@ -66,10 +66,22 @@ TEST(NumericalSafety, BeadsPlacedDeeplyOverlappingStopAtTheFirstStep) {
   EXPECT_EQ(s.step, 0);
 }
 
-TEST(NumericalSafety, BeadDrivenThroughTheWallStopsOnTheWallOverlap) {
-  // 5 m/s into the floor with dt = 2e-5 s: 100 um into the wall in one step.
+TEST(NumericalSafety, BeadDrivenThroughTheWallStopsAtTheFirstStep) {
+  // 5 m/s into the floor with dt = 2e-5 s: 100 um in one step, refused as too long a step.
   dem::DemState s = box_with_walls(2e-5);
   s.particles.add(3, kRadius, s.material.density, Vec3(1e-3, kRadius + 1e-6, 1e-3), Vec3(0, -5, 0));
+  const std::string m = numerical_error_of(s, 10);
+  EXPECT_TRUE(mentions(m, "step 1 "));
+  EXPECT_TRUE(mentions(m, "bead 0 (id 3)"));
+  EXPECT_TRUE(mentions(m, "displacement in one step"));
+}
+
+TEST(NumericalSafety, WallDrivenIntoABeadStopsOnTheWallOverlap) {
+  // The floor rises at 5 m/s with dt = 2e-5 s: 100 um into a bead at rest in one step (a wall's
+  // prescribed motion is not a bead's step and is not limited).
+  dem::DemState s = box_with_walls(2e-5);
+  s.walls[dem::bottom].normal_law = dem::ConstantVelocityLaw{0, 5, 0};
+  s.particles.add(3, kRadius, s.material.density, Vec3(1e-3, kRadius + 1e-6, 1e-3));
   const std::string m = numerical_error_of(s, 10);
   EXPECT_TRUE(mentions(m, "step 1 "));
   EXPECT_TRUE(mentions(m, "bead 0 (id 3)"));
