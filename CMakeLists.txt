@@ -44,6 +44,20 @@ endif()
 
 add_subdirectory(src)
 
+if(GRAINSWEEP_SANITIZE MATCHES "undefined")
+  # oneTBB 2021.8's flow graph casts a task to its derived type after destroying it
+  # (graph_task::destruct_and_deallocate), which the vptr check reports; it is TBB's code,
+  # instantiated only in the executor.
+  set_source_files_properties(src/pipeline/exec/executor.cpp DIRECTORY src/pipeline
+    PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
+if(GRAINSWEEP_SANITIZE MATCHES "address")
+  # libhdf5 1.10 leaks internal buffers when it decodes a corrupted file (the checkpoint tests
+  # flip bytes on purpose); the leak is inside the library, with no grainsweep frame.
+  set(GRAINSWEEP_TEST_ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizer/lsan.supp")
+endif()
+
 if(GRAINSWEEP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -39,8 +39,8 @@ target_link_libraries(validation_stability PRIVATE grainsweep_protocols GTest::g
 target_compile_definitions(validation_stability PRIVATE
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(validation_stability TEST_FILTER "StabilityQuick.*"
-  PROPERTIES LABELS validation DISCOVERY_TIMEOUT 120)
+  PROPERTIES LABELS validation ${GRAINSWEEP_TEST_PROPERTIES} DISCOVERY_TIMEOUT 120)
 if(GRAINSWEEP_STABILITY_SUITE)
   gtest_discover_tests(validation_stability TEST_FILTER "StabilityHeavy.*"
-    PROPERTIES LABELS stability TIMEOUT 3600 DISCOVERY_TIMEOUT 120)
+    PROPERTIES LABELS stability ${GRAINSWEEP_TEST_PROPERTIES} TIMEOUT 3600 DISCOVERY_TIMEOUT 120)
 endif()
