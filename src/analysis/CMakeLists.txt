@@ -7,6 +7,7 @@ add_library(grainsweep_analysis STATIC
   detrend.cpp
   sine_fit.cpp
   local_strain.cpp
+  steady_state.cpp
   spectrum.cpp
   peaks.cpp
   mode_tracking.cpp

@@ -177,6 +177,7 @@ Table to_table(const CycleFit& f) {
 Table to_table(const ElasticModuli& m) {
   Table t;
   t.add_scalar("relation", m.relation == CompressionRelation::PaperAsWritten ? 0.0 : 1.0);
+  t.add_scalar("shear_relation", m.shear_relation == ShearRelation::PaperAsWritten ? 0.0 : 1.0);
   t.add_scalar("young", m.young);
   t.add_scalar("poisson", m.poisson);
   t.add_scalar("bulk", m.bulk);

@@ -156,14 +156,15 @@ void to_json(json& j, CompressionRelation r) {
   j = r == CompressionRelation::PaperAsWritten ? "paper_as_written" : "uniaxial_strain";
 }
 
+void to_json(json& j, ShearRelation r) {
+  j = r == ShearRelation::PaperAsWritten ? "paper_as_written" : "engineering_strain";
+}
+
 void to_json(json& j, const ElasticModuli& m) {
-  j = {{"relation", m.relation},
-       {"compression", m.compression},
-       {"shear", m.shear},
-       {"young", num(m.young)},
-       {"poisson", num(m.poisson)},
-       {"bulk", num(m.bulk)},
-       {"shear_modulus", num(m.shear_modulus)}};
+  j = {{"relation", m.relation},       {"shear_relation", m.shear_relation},
+       {"compression", m.compression}, {"shear", m.shear},
+       {"young", num(m.young)},        {"poisson", num(m.poisson)},
+       {"bulk", num(m.bulk)},          {"shear_modulus", num(m.shear_modulus)}};
 }
 
 void to_json(json& j, const PowerLawFit& f) {

@@ -34,6 +34,7 @@ void to_json(nlohmann::json& j, const ResonanceCurve& c);
 void to_json(nlohmann::json& j, const HertzCollapse& h);
 void to_json(nlohmann::json& j, const CycleFit& f);
 void to_json(nlohmann::json& j, CompressionRelation r);
+void to_json(nlohmann::json& j, ShearRelation r);
 void to_json(nlohmann::json& j, const ElasticModuli& m);
 void to_json(nlohmann::json& j, const PowerLawFit& f);
 void to_json(nlohmann::json& j, DensityKind k);

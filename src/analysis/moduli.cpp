@@ -102,9 +102,10 @@ CycleFit fit_cycle(const StressStrainCycle& cycle) {
 }
 
 ElasticModuli elastic_moduli(const StressStrainCycle& compression, const StressStrainCycle& shear,
-                             CompressionRelation relation) {
+                             CompressionRelation relation, ShearRelation shear_relation) {
   ElasticModuli out;
   out.relation = relation;
+  out.shear_relation = shear_relation;
   out.compression = fit_cycle(compression);
   out.shear = fit_cycle(shear);
   const double m = out.compression.slope;
@@ -115,10 +116,11 @@ ElasticModuli elastic_moduli(const StressStrainCycle& compression, const StressS
                          " Pa must both be positive; check that stress and strain share a sign "
                          "convention."));
   }
-  const double g = 0.5 * s;
+  const double g = shear_relation == ShearRelation::EngineeringStrain ? s : 0.5 * s;
   double nu = 0.0;
   if (relation == CompressionRelation::PaperAsWritten) {
-    nu = 1.0 - m / (3.0 * s);
+    // Eq. (6) with Y = 2G(1 + ν): M = 6G(1 − ν), whatever the shear reading gave for G.
+    nu = 1.0 - m / (6.0 * g);
   } else {
     const double r = m / g;
     // r ≤ 4/3 maps to ν ≤ −1 or ν > 1; r = 1 has no solution at all.

@@ -2,10 +2,10 @@
 // Quasi-static elastic moduli from a compression cycle and a shear cycle.
 //
 // Paper, "Tests under quasistatic compression and shear": "σ_yy = 3Y(1−ν)/(1+ν) ε_yy" (eq. 6),
-// "σ_yx = 2G ε_yx" (eq. 7); "Equations (6) and (7) constitute a system of two equations with two
-// unknowns: the Young's Modulus Y and Poisson ratio ν ... The bulk and shear moduli are given by
-// K = Y/3(1−2ν) and G = Y/2(1+ν). The moduli were determined using the full cycle, with
-// negligible hysteresis observed during the loading-unloading."
+// "σ_yx = 2G ε_yx" (eq. 7) with "ε_yx = (x_lid − x_lid^0)/l_y^0"; "Equations (6) and (7) constitute
+// a system of two equations with two unknowns: the Young's Modulus Y and Poisson ratio ν ... The
+// bulk and shear moduli are given by K = Y/3(1−2ν) and G = Y/2(1+ν). The moduli were determined
+// using the full cycle, with negligible hysteresis observed during the loading-unloading."
 
 #include <cstddef>
 #include <optional>
@@ -44,7 +44,7 @@ CycleFit fit_cycle(const StressStrainCycle& cycle);
 /// Which relation links the compression slope to Y and ν.
 enum class CompressionRelation {
   /// The paper's eq. (6) as printed: σ_yy = 3Y(1−ν)/(1+ν) ε_yy. Then with the shear slope
-  /// S = 2G = Y/(1+ν): ν = 1 − M/(3S), Y = 2S − M/3 (M the compression slope).
+  /// G from the shear reading and Y = 2G(1+ν): ν = 1 − M/(6G) (M the compression slope).
   PaperAsWritten,
   /// Textbook uniaxial strain (lateral strain held zero, as with periodic x and z):
   /// σ_yy = (K + 4G/3) ε_yy = Y(1−ν)/((1+ν)(1−2ν)) ε_yy. With r = M/G: ν = (r − 2)/(2(r − 1)),
@@ -52,10 +52,21 @@ enum class CompressionRelation {
   UniaxialStrain,
 };
 
+/// Which relation links the shear slope S = dσ_yx/d(Δx/l_y) to G.
+enum class ShearRelation {
+  /// Δx/l_y is the engineering shear strain γ (twice the tensor strain), so σ_yx = G γ and
+  /// G = S: the physical reading.
+  EngineeringStrain,
+  /// The paper's eq. (7) as printed, σ_yx = 2G ε_yx with ε_yx = Δx/l_y: G = S/2, half the
+  /// physical value (its exponent against σ is unaffected).
+  PaperAsWritten,
+};
+
 struct ElasticModuli {
   CompressionRelation relation = CompressionRelation::PaperAsWritten;
+  ShearRelation shear_relation = ShearRelation::EngineeringStrain;
   CycleFit compression;        ///< slope M = dσ_yy/dε_yy
-  CycleFit shear;              ///< slope S = dσ_yx/dε_yx = 2G
+  CycleFit shear;              ///< slope S = dσ_yx/d(Δx/l_y): G or 2G, see ShearRelation
   double young = 0.0;          ///< Y, Pa
   double poisson = 0.0;        ///< ν
   double bulk = 0.0;           ///< K = Y/(3(1 − 2ν)), Pa
@@ -66,6 +77,7 @@ struct ElasticModuli {
 /// naming ν and both slopes, when a slope is not positive or the solution has ν outside
 /// (−1, 0.5), where K or G would be negative or infinite.
 ElasticModuli elastic_moduli(const StressStrainCycle& compression, const StressStrainCycle& shear,
-                             CompressionRelation relation = CompressionRelation::PaperAsWritten);
+                             CompressionRelation relation = CompressionRelation::PaperAsWritten,
+                             ShearRelation shear_relation = ShearRelation::EngineeringStrain);
 
 }  // namespace gs::analysis

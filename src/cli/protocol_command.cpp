@@ -250,7 +250,9 @@ struct SweepOptions {
   std::string sample = "sample.h5";
   double amplitude = 1e-7, from = 2e4, to = 2.5e5;
   int count = 40, periods = 30, averaging = 20, samples = 50, threads = 2;
-  double friction = -1, stress = 0, servo_gain = protocols::AcStepParams{}.servo.gain_p;
+  double friction = -1, stress = 0,
+         servo_gain = protocols::AcStepParams{}.boundary.reference.gain_p;
+  std::string boundary = protocols::to_string(protocols::AcStepParams{}.boundary.kind);
   int records_every = 10;
   std::string records;
 };
@@ -274,7 +276,8 @@ void sweep(const SweepOptions& o) {
   p.periods = o.periods;
   p.averaging_periods = o.averaging;
   p.samples_per_period = o.samples;
-  p.servo.gain_p = o.servo_gain;
+  p.boundary.kind = protocols::bottom_boundary_from_string(o.boundary);
+  p.boundary.reference.gain_p = o.servo_gain;
   std::vector<double> omegas;
   for (int k = 0; k < o.count; ++k)
     omegas.push_back(o.from + (o.to - o.from) * k / std::max(1, o.count - 1));
@@ -294,6 +297,7 @@ void sweep(const SweepOptions& o) {
       {"samples_per_period", o.samples},
       {"friction", o.friction},
       {"stress_Pa", p.stress},
+      {"boundary", o.boundary},
       {"servo_gain", o.servo_gain},
       {"threads", o.threads}}.dump();
   SweepSummary summary;
@@ -414,7 +418,11 @@ void add_protocol_command(CLI::App& app) {
   sw->add_option("--samples", w->samples, "Samples per period")->capture_default_str();
   sw->add_option("--friction", w->friction, "Override mu_s for the sweep");
   sw->add_option("--stress", w->stress, "Bottom servo target [Pa] (default: the sample's)");
-  sw->add_option("--servo-gain", w->servo_gain, "Bottom servo k_p during the drive")
+  sw->add_option("--boundary", w->boundary,
+                 "Bottom wall during the drive: period_servo, reference_servo or fixed")
+      ->check(CLI::IsMember({"period_servo", "reference_servo", "fixed"}))
+      ->capture_default_str();
+  sw->add_option("--servo-gain", w->servo_gain, "k_p of the reference_servo bottom wall")
       ->capture_default_str();
   sw->add_option("--threads,-j", w->threads)->capture_default_str();
   sw->add_option("--records", w->records,

@@ -238,17 +238,19 @@ void Stepper::evaluate_forces() {
   state_.forces_valid = true;
 }
 
-std::int64_t Stepper::run(std::int64_t steps, const std::atomic<bool>* stop) {
+std::int64_t Stepper::run(std::int64_t steps, const std::atomic<bool>* stop,
+                          RunObserver* observer) {
   if (!state_.forces_valid) evaluate_forces();
   const ModelVariant model = select_model(make_contact_constants(state_.material));
   return arena_.execute([&] {
     prepare();
-    return std::visit([&](auto m) { return run_model<decltype(m)>(steps, stop); }, model);
+    return std::visit([&](auto m) { return run_model<decltype(m)>(steps, stop, observer); }, model);
   });
 }
 
 template <class Model>
-std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* stop) {
+std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* stop,
+                                RunObserver* observer) {
   DemState& s = state_;
   Particles& p = s.particles;
   const std::size_t n = p.size();
@@ -303,14 +305,19 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
       store_bead_state();
       rebuild_candidates();
     }
-    // A stop request seen here ends the run after this step; one seen later waits a step.
-    const bool drift_next = done + 1 < steps && !(stop && stop->load(std::memory_order_relaxed));
+    // A stop request seen here ends the run after this step; one seen later waits a step. A
+    // step an observer samples ends as a run's last step would (no drift folded in), so that
+    // the records then hold x, v and w of this step.
+    const bool observed = observer && s.step + 1 == observer->next_step();
+    const bool drift_next =
+        done + 1 < steps && !observed && !(stop && stop->load(std::memory_order_relaxed));
     compute_forces<Model>(true, drift_next);
     for (int w = 0; w < 2; ++w) update_servo(s.walls[w], w, s.box, dt);
     s.time += dt;
     ++s.step;
     ++done;
     drifted = drift_next;
+    if (observed && !observer->observe(LiveState(s, pair_beads_.data(), candidates_))) break;
   }
   store_pair_history();
   store_bead_state();

@@ -11,6 +11,7 @@
 #include "dem/block_schedule.hpp"
 #include "dem/integrate/row.hpp"
 #include "dem/material.hpp"
+#include "dem/observe/run_observer.hpp"
 #include "dem/simd/pair_kernel.hpp"
 #include "dem/simd/simd_level.hpp"
 #include "dem/state/dem_state.hpp"
@@ -35,8 +36,10 @@ class Stepper {
   /// Advances `steps` steps (fewer if *stop becomes true, checked at step boundaries); returns
   /// the steps taken. The contact model is chosen here, once, from the current material, so a
   /// material changed between calls takes effect at the next call. Throws NumericalError naming
-  /// the step, the bead and the quantity when the state becomes invalid.
-  std::int64_t run(std::int64_t steps, const std::atomic<bool>* stop = nullptr);
+  /// the step, the bead and the quantity when the state becomes invalid. An observer, if given,
+  /// sees the live state after each step it asks for and may end the run there.
+  std::int64_t run(std::int64_t steps, const std::atomic<bool>* stop = nullptr,
+                   RunObserver* observer = nullptr);
 
   /// The thin contact list of the last force evaluation (for benchmarks and tests).
   const ContactCandidates& candidates() const { return candidates_; }
@@ -57,7 +60,7 @@ class Stepper {
 
  private:
   template <class Model>
-  std::int64_t run_model(std::int64_t steps, const std::atomic<bool>* stop);
+  std::int64_t run_model(std::int64_t steps, const std::atomic<bool>* stop, RunObserver* observer);
   template <class Model>
   /// drift_next: also do the first half (kick and drift) of the next step, see run_model.
   void compute_forces(bool second_half_kick, bool drift_next);

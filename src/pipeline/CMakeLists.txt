@@ -27,6 +27,8 @@ add_library(grainsweep_pipeline STATIC
   stages/sweep_records.cpp
   stages/dem_stages.cpp
   stages/analysis_stages.cpp
+  stages/mode_shapes.cpp
+  stages/resonance_modulus.cpp
   stages/run_stage.cpp
   exec/executor.cpp
   exec/console_observer.cpp

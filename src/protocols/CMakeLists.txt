@@ -10,5 +10,6 @@ add_library(grainsweep_protocols STATIC
   stage_runner.cpp
 )
 # io sits below protocols (ARCHITECTURE.md): the records' HDF5 form uses its helpers.
-target_link_libraries(grainsweep_protocols PUBLIC grainsweep_dem grainsweep_io
+# analysis (pure functions on arrays) gives the AC step its steady-state test.
+target_link_libraries(grainsweep_protocols PUBLIC grainsweep_dem grainsweep_io grainsweep_analysis
   nlohmann_json::nlohmann_json)

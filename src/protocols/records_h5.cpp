@@ -241,6 +241,21 @@ constexpr AcSeries kAcSeries[] = {
     {"top_stress_Pa", "Pa", &AcStepRecord::top_stress},
 };
 
+struct AcConfinement {
+  const char* name;
+  Real AcStepRecord::*member;
+};
+
+constexpr AcConfinement kAcConfinement[] = {
+    {"bottom_mean_stress_Pa", &AcStepRecord::bottom_mean_stress},
+    {"bottom_period_min_Pa", &AcStepRecord::bottom_period_min},
+    {"bottom_period_max_Pa", &AcStepRecord::bottom_period_max},
+    {"top_mean_stress_Pa", &AcStepRecord::top_mean_stress},
+    {"top_period_min_Pa", &AcStepRecord::top_period_min},
+    {"top_period_max_Pa", &AcStepRecord::top_period_max},
+    {"bottom_travel_m", &AcStepRecord::bottom_travel},
+};
+
 }  // namespace
 
 h5::Group write_record(const h5::Group& parent, const std::string& name, const AcStepRecord& r) {
@@ -260,6 +275,7 @@ h5::Group write_record(const h5::Group& parent, const std::string& name, const A
     slabs.insert(slabs.end(), r.slab_y[k].begin(), r.slab_y[k].end());
   }
   h5::Group g = create_record(parent, name, kAcStepRecord);
+  h5::write_attribute(g, "stress_Pa", r.stress);
   h5::write_attribute(g, "omega_rad_s", r.omega);
   h5::write_attribute(g, "amplitude_m", r.amplitude);
   h5::write_attribute(g, "drive_strain", r.drive_strain);
@@ -272,6 +288,10 @@ h5::Group write_record(const h5::Group& parent, const std::string& name, const A
   h5::write_attribute(g, "layer_mass_kg", r.layer_mass);
   h5::write_attribute(g, "sample_mass_kg", r.sample_mass);
   h5::write_attribute(g, "wall_seconds", r.wall_seconds);
+  for (const AcConfinement& c : kAcConfinement) h5::write_attribute(g, c.name, r.*c.member);
+  h5::write_attribute(g, "confined", std::int64_t(r.confined));
+  h5::write_attribute(g, "dem_steps", r.dem_steps);
+  h5::write_attribute(g, "settled", std::int64_t(r.settled));
   h5::write_attribute(g, "samples", std::int64_t(n));
   h5::write_attribute(g, "slabs", std::int64_t(r.slab_y.size()));
   for (const AcSeries& s : kAcSeries) write_series(g, s.name, r.*s.member, s.units);
@@ -284,6 +304,7 @@ AcStepRecord read_ac_step_record(const h5::Group& parent, const std::string& nam
   const auto lock = h5::lock_library();
   const h5::Group g = open_record(parent, name, kAcStepRecord);
   AcStepRecord r;
+  r.stress = h5::read_double_attribute(g, "stress_Pa");
   r.omega = h5::read_double_attribute(g, "omega_rad_s");
   r.amplitude = h5::read_double_attribute(g, "amplitude_m");
   r.drive_strain = h5::read_double_attribute(g, "drive_strain");
@@ -296,6 +317,10 @@ AcStepRecord read_ac_step_record(const h5::Group& parent, const std::string& nam
   r.layer_mass = h5::read_double_attribute(g, "layer_mass_kg");
   r.sample_mass = h5::read_double_attribute(g, "sample_mass_kg");
   r.wall_seconds = h5::read_double_attribute(g, "wall_seconds");
+  for (const AcConfinement& c : kAcConfinement) r.*c.member = h5::read_double_attribute(g, c.name);
+  r.confined = h5::read_int_attribute(g, "confined") != 0;
+  r.dem_steps = h5::read_int_attribute(g, "dem_steps");
+  r.settled = h5::read_int_attribute(g, "settled") != 0;
   const std::size_t n = read_sample_count(g);
   const std::int64_t slabs = h5::read_int_attribute(g, "slabs");
   if (slabs < 0) h5::fail_plain(attribute_where(g, "slabs"), msg("= ", slabs, " is negative"));

@@ -50,22 +50,26 @@ BeadMask beads_in_layer(const DemState& s, Real y_low, Real y_high) {
   return mask;
 }
 
-ContactCounts count_contacts(const DemState& s, const BeadMask* select) {
+namespace {
+
+/// for_each_pair(f) calls f(i, j, status) for every bead pair that may touch.
+template <class ForEachPair>
+ContactCounts count_contacts_of(const DemState& s, const BeadMask* select,
+                                ForEachPair&& for_each_pair) {
   const std::size_t n = s.particles.size();
   const BeadMask all(select ? 0 : n, 1);
   const BeadMask& selected = select ? *select : all;
   std::vector<Index> per_bead(n, 0);
   ContactCounts out;
-  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
-    if (s.pairs.status[k] == ContactStatus::open) continue;
-    const Index i = s.pairs.i[k], j = s.pairs.j[k];
+  for_each_pair([&](Index i, Index j, ContactStatus status) {
+    if (status == ContactStatus::open) return;
     ++per_bead[i];
     ++per_bead[j];
-    if (!selected[i] && !selected[j]) continue;
+    if (!selected[i] && !selected[j]) return;
     ++out.pair_contacts;
-    if (s.pairs.status[k] == ContactStatus::slipping) ++out.pair_slipping;
+    if (status == ContactStatus::slipping) ++out.pair_slipping;
     out.contact_ends += selected[i] + selected[j];
-  }
+  });
   Index ends_non_rattler = 0, non_rattlers = 0;
   std::vector<Index> wall_per_bead(n, 0);
   for (int side = 0; side < 2; ++side) {
@@ -93,10 +97,43 @@ ContactCounts count_contacts(const DemState& s, const BeadMask* select) {
   return out;
 }
 
+}  // namespace
+
+ContactCounts count_contacts(const DemState& s, const BeadMask* select) {
+  return count_contacts_of(s, select, [&](auto&& f) {
+    for (std::size_t k = 0; k < s.pairs.size(); ++k)
+      f(s.pairs.i[k], s.pairs.j[k], s.pairs.status[k]);
+  });
+}
+
+ContactCounts count_contacts(const LiveState& live, const BeadMask* select) {
+  return count_contacts_of(live.state(), select, [&](auto&& f) { live.for_each_pair(f); });
+}
+
 Real packing_fraction(const DemState& s) {
   Real solid = 0;
   for (Real r : s.particles.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
   return solid / (s.box.area() * (s.walls[1].y - s.walls[0].y));
+}
+
+Real affine_p_wave_modulus(const DemState& s) {
+  const Particles& p = s.particles;
+  const ContactConstants c = make_contact_constants(s.material);
+  const bool friction = c.friction > 0;
+  Real sum = 0;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const Index i = s.pairs.i[k], j = s.pairs.j[k];
+    const Vec3 d = s.box.minimum_image(p.position[i] - p.position[j]);
+    const Real length = d.norm();
+    const Real overlap = p.radius[i] + p.radius[j] - length;
+    if (!(overlap > 0)) continue;
+    const Real root = std::sqrt(effective_radius(p.radius[i], p.radius[j]) * overlap);
+    const Real k_n = 2.0 * c.effective_youngs * root;  // d F_n / d delta
+    const Real k_t = friction ? 8.0 * c.effective_shear * root : 0.0;
+    const Real ny2 = d.y() * d.y() / (length * length);
+    sum += length * length * (k_n * ny2 * ny2 + k_t * (ny2 - ny2 * ny2));
+  }
+  return sum / (s.box.area() * (s.walls[1].y - s.walls[0].y));
 }
 
 WallStresses wall_stresses(const DemState& s) {

@@ -1,9 +1,11 @@
 #pragma once
-// Observables computed on request from a DemState (never inside the step). All sums run in slot
+// Observables computed on request from a DemState, or from the live state an observer sees
+// (never inside the step). All sums run in slot
 // order, so they are bitwise reproducible.
 
 #include <vector>
 
+#include "dem/observe/run_observer.hpp"
 #include "dem/state/dem_state.hpp"
 
 namespace gs::dem {
@@ -49,9 +51,18 @@ struct ContactCounts {
 /// Counts contacts as of the last force evaluation. A bead-bead contact belongs to the selection
 /// when either of its beads is selected.
 ContactCounts count_contacts(const DemState& state, const BeadMask* select = nullptr);
+/// The same during a run, from an observer.
+ContactCounts count_contacts(const LiveState& live, const BeadMask* select = nullptr);
 
 /// Solid volume of the beads over the volume between the walls [-].
 Real packing_fraction(const DemState& state);
+
+/// The P-wave modulus along y of an affine deformation of the contact network [Pa]:
+/// C_yyyy = (1/V) sum over touching pairs of |l|^2 (k_n n_y^4 + k_t (n_y^2 - n_y^4)), with the
+/// branch vector l, its direction n, and the tangent stiffnesses k_n = 2 Y* sqrt(R* delta) and
+/// k_t = 8 G* sqrt(R* delta) (0 without friction). Non-affine relaxation only lowers the true
+/// modulus, so this is an upper bound (a factor 1.5 to 3 in jammed packings).
+Real affine_p_wave_modulus(const DemState& state);
 
 /// Normal (compressive positive) and shear stress on each wall [Pa].
 struct WallStresses {

@@ -28,11 +28,29 @@ Real triangle_displacement(const TriangleLaw& tr, Real t) {
 
 }  // namespace
 
+void PeriodServoLaw::restart_window(Real steps, Real stress) {
+  period_steps = std::max<Real>(1, steps);
+  const std::size_t size = std::size_t(std::floor(period_steps)) + 1;
+  history.assign(size, stress);
+  filled = std::int64_t(size);
+  next = 0;
+  sum = stress * Real(size);
+}
+
+Real PeriodServoLaw::mean_stress() const {
+  if (filled <= 0) return 0;
+  if (filled < std::int64_t(history.size())) return sum / Real(filled);
+  // Full ring: the oldest entry (at `next`) counts with the fractional part of T / dt.
+  const Real whole = std::floor(period_steps), fraction = period_steps - whole;
+  return (sum - (1 - fraction) * history[std::size_t(next)]) / period_steps;
+}
+
 Real prescribed_position(const MotionLaw& law, Real t, Real current) {
   struct Visitor {
     Real t, current;
     Real operator()(const FixedLaw&) const { return current; }
     Real operator()(const ServoLaw&) const { return current; }
+    Real operator()(const PeriodServoLaw&) const { return current; }
     Real operator()(const ConstantVelocityLaw& c) const {
       return c.start + c.velocity * (t - c.t0);
     }

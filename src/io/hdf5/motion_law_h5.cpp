@@ -1,5 +1,7 @@
 #include "io/hdf5/motion_law_h5.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 
 namespace gs::io {
@@ -45,6 +47,20 @@ struct LawWriter {
     h5::write_attribute(g, "gain_i", s.gain_i);
     h5::write_attribute(g, "integral", s.integral);
   }
+  void operator()(const PeriodServoLaw& s) const {
+    h5::write_attribute(g, "type", "period_servo");
+    h5::write_attribute(g, "target_stress", s.target_stress);
+    h5::write_attribute(g, "compliance", s.compliance);
+    h5::write_attribute(g, "gain_p", s.gain_p);
+    h5::write_attribute(g, "gain_i", s.gain_i);
+    h5::write_attribute(g, "max_speed", s.max_speed);
+    h5::write_attribute(g, "period_steps", s.period_steps);
+    h5::write_array<double>(g, "history", s.history);
+    h5::write_attribute(g, "filled", s.filled);
+    h5::write_attribute(g, "next", s.next);
+    h5::write_attribute(g, "sum", s.sum);
+    h5::write_attribute(g, "integral", s.integral);
+  }
 };
 
 }  // namespace
@@ -81,9 +97,32 @@ MotionLaw read_motion_law(const h5::Group& parent, const std::string& name) {
     servo.integral = number("integral");
     return servo;
   }
+  if (type == "period_servo") {
+    PeriodServoLaw servo;
+    servo.target_stress = number("target_stress");
+    servo.compliance = number("compliance");
+    servo.gain_p = number("gain_p");
+    servo.gain_i = number("gain_i");
+    servo.max_speed = number("max_speed");
+    servo.period_steps = number("period_steps");
+    if (!(servo.period_steps >= 1 && servo.period_steps < 1e12))
+      h5::fail_plain(g.where(), msg("period servo: period_steps = ", servo.period_steps,
+                                    ", expected a drive period of at least one step"));
+    const auto size = std::int64_t(std::floor(servo.period_steps)) + 1;
+    servo.history = h5::read_array<double>(g, "history", std::size_t(size));
+    servo.filled = h5::read_int_attribute(g, "filled");
+    servo.next = h5::read_int_attribute(g, "next");
+    servo.sum = number("sum");
+    servo.integral = number("integral");
+    if (servo.filled < 0 || servo.filled > size || servo.next < 0 || servo.next >= size)
+      h5::fail_plain(g.where(),
+                     msg("period servo state: filled ", servo.filled, ", next ", servo.next,
+                         ": expected 0 <= next < ", size, " and 0 <= filled <= ", size));
+    return servo;
+  }
   h5::fail_plain(g.where(), msg("motion law type \"", type,
                                 "\" is unknown; expected fixed, constant_velocity, ramp, sine, "
-                                "triangle or servo"));
+                                "triangle, servo or period_servo"));
 }
 
 }  // namespace gs::io

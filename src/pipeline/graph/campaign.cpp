@@ -113,7 +113,7 @@ Campaign expand(const Workflow& w) {
     const std::size_t pack = b.add(StageKind::packing, "packing/" + s,
                                    params::packing_to_json(packing), {}, at_seed, 0, beads);
 
-    std::map<Real, std::size_t> prepared;
+    std::map<Real, std::size_t> prepared, moduli_at;
     std::vector<std::size_t> moduli_nodes;
     for (Real sigma : w.samples.stresses) {
       NodeCoordinates at = at_seed;
@@ -138,17 +138,25 @@ Campaign expand(const Workflow& w) {
         const Json relation = an.moduli_relation == analysis::CompressionRelation::PaperAsWritten
                                   ? "paper_as_written"
                                   : "uniaxial_strain";
-        moduli_nodes.push_back(b.add(StageKind::moduli, "moduli/" + where, {{"relation", relation}},
+        const Json shear_relation = an.shear_relation == analysis::ShearRelation::PaperAsWritten
+                                        ? "paper_as_written"
+                                        : "engineering_strain";
+        moduli_nodes.push_back(b.add(StageKind::moduli, "moduli/" + where,
+                                     {{"relation", relation}, {"shear_relation", shear_relation}},
                                      {comp, shear}, at));
+        moduli_at[sigma] = moduli_nodes.back();
       }
     }
     if (!moduli_nodes.empty())
       b.add(StageKind::moduli_vs_stress, "moduli-vs-stress/" + s,
             {{"confidence", an.power_law_confidence}}, moduli_nodes, at_seed);
 
+    // Per friction coefficient, one tracked-modes node per stress over all sweep groups (the
+    // first group at a stress gives it), for the collapse.
+    std::map<Real, std::map<Real, std::size_t>> tracked_by_friction;
     for (const SweepSpec& sw : w.sweeps) {
       for (Real mu : sw.friction) {
-        std::vector<std::size_t> tracked;  // one per stress, for the collapse
+        std::map<Real, std::size_t>& tracked = tracked_by_friction[mu];
         for (Real sigma : sw.stresses) {
           std::vector<std::size_t> spectra, peak_nodes;
           for (Real amplitude : sw.amplitudes) {
@@ -167,8 +175,15 @@ Campaign expand(const Workflow& w) {
                 {{"harmonics", an.harmonics},
                  {"edge", an.edge == analysis::EdgeMode::Trim ? "trim" : "linear_extrapolate"}},
                 {sweep}, at);
-            const std::size_t peaks = b.add(StageKind::peaks, "peaks/" + where,
-                                            params::peaks_to_json(an.peaks), {spectrum}, at);
+            Json peak_params = params::peaks_to_json(an.peaks);
+            peak_params["include_unconfined"] = an.include_unconfined;
+            const std::size_t peaks =
+                b.add(StageKind::peaks, "peaks/" + where, peak_params, {spectrum}, at);
+            b.add(StageKind::mode_shapes, "mode-shapes/" + where,
+                  {{"harmonics", an.harmonics},
+                   {"edge", an.edge == analysis::EdgeMode::Trim ? "trim" : "linear_extrapolate"},
+                   {"include_unconfined", an.include_unconfined}},
+                  {sweep, peaks}, at);
             spectra.push_back(spectrum);
             peak_nodes.push_back(peaks);
           }
@@ -179,21 +194,28 @@ Campaign expand(const Workflow& w) {
                                            {"softening", params::softening_to_json(an.softening)},
                                            {"softening_axis", axis_name(an.softening_axis)}},
                                           peak_nodes, at);
-          tracked.push_back(modes);
+          tracked.emplace(sigma, modes);
+          std::vector<std::size_t> modulus_inputs{modes, prepared.at(sigma)};
+          if (moduli_at.count(sigma)) modulus_inputs.push_back(moduli_at.at(sigma));
+          b.add(StageKind::resonance_modulus, "resonance-modulus/" + where,
+                {{"density_grain", w.samples.packing.material.density}, {"quarter_wavelengths", 2}},
+                modulus_inputs, at);
           std::vector<std::size_t> layer_inputs{modes};
           layer_inputs.insert(layer_inputs.end(), spectra.begin(), spectra.end());
-          b.add(StageKind::layer_stats, "layer/" + where, {{"mode", an.hertz_mode}}, layer_inputs,
-                at);
-        }
-        if (tracked.size() >= 2) {
-          NodeCoordinates at{sw.name, seed, std::nan(""), std::nan(""), mu};
-          b.add(StageKind::hertz_collapse, "collapse/" + sw.name + "/" + s + "/mu=" + g(mu),
-                {{"scaling", params::hertz_to_json(an.hertz)},
-                 {"mode", an.hertz_mode},
-                 {"axis", axis_name(an.hertz_axis)}},
-                tracked, at);
+          b.add(StageKind::layer_stats, "layer/" + where,
+                {{"mode", an.hertz_mode}, {"include_unconfined", an.include_unconfined}},
+                layer_inputs, at);
         }
       }
+    }
+    for (const auto& [mu, tracked] : tracked_by_friction) {
+      if (tracked.size() < 2) continue;
+      std::vector<std::size_t> inputs;
+      for (const auto& [sigma, modes] : tracked) inputs.push_back(modes);
+      NodeCoordinates at{"", seed, std::nan(""), std::nan(""), mu};
+      b.add(StageKind::hertz_collapse, "collapse/" + s + "/mu=" + g(mu),
+            {{"scaling", params::hertz_to_json(an.hertz)}, {"axis", axis_name(an.hertz_axis)}},
+            inputs, at);
     }
   }
   return c;

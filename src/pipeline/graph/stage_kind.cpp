@@ -13,23 +13,26 @@ struct KindInfo {
   bool dem;
 };
 
-// DEM stages at version 2: the stepper of 2026-12-13 (session 4) changed the last bits of every
-// trajectory (the pair kernel's FMA contractions, and Verlet rebuilds decided on the exact
-// displacement), so results cached or checkpointed by the earlier stepper are recomputed rather
-// than continued.
+// A stage's version changes whenever its results change for the same parameters, so that results
+// cached or checkpointed by older code are recomputed rather than continued. DEM stages at
+// version 2: the pair kernel's FMA contractions and Verlet rebuilds decided on the exact
+// displacement changed the last bits of every trajectory. Sweep at version 3: the bottom wall
+// holds the drive-period mean stress (PeriodServoLaw) and every step records its confinement.
 constexpr KindInfo kKinds[] = {
     {StageKind::packing, "packing", 2, true},
     {StageKind::preparation, "preparation", 2, true},
     {StageKind::compression, "compression", 2, true},
     {StageKind::shear, "shear", 2, true},
-    {StageKind::moduli, "moduli", 1, false},
-    {StageKind::moduli_vs_stress, "moduli_vs_stress", 1, false},
-    {StageKind::sweep, "sweep", 2, true},
-    {StageKind::spectrum, "spectrum", 1, false},
-    {StageKind::peaks, "peaks", 1, false},
+    {StageKind::moduli, "moduli", 2, false},
+    {StageKind::moduli_vs_stress, "moduli_vs_stress", 2, false},
+    {StageKind::sweep, "sweep", 3, true},
+    {StageKind::spectrum, "spectrum", 2, false},
+    {StageKind::peaks, "peaks", 2, false},
     {StageKind::mode_tracking, "mode_tracking", 1, false},
     {StageKind::hertz_collapse, "hertz_collapse", 1, false},
-    {StageKind::layer_stats, "layer_stats", 1, false},
+    {StageKind::layer_stats, "layer_stats", 2, false},
+    {StageKind::mode_shapes, "mode_shapes", 1, false},
+    {StageKind::resonance_modulus, "resonance_modulus", 1, false},
 };
 
 const KindInfo& info(StageKind kind) {

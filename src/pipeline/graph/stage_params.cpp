@@ -192,7 +192,20 @@ Json sweep_to_json(const Sweep& s) {
             {"layer_top", p.probe.layer_top},
             {"section_thickness", p.probe.section_thickness},
             {"slabs", p.probe.slabs}}},
-          {"servo", servo_to_json(p.servo)},
+          {"boundary",
+           {{"kind", protocols::to_string(p.boundary.kind)},
+            {"period_servo",
+             {{"gain_p", p.boundary.period_servo.gain_p},
+              {"gain_i", p.boundary.period_servo.gain_i},
+              {"max_speed", p.boundary.period_servo.max_speed}}},
+            {"reference_servo", servo_to_json(p.boundary.reference)},
+            {"settle_periods", p.boundary.settle_periods}}},
+          {"confinement_tolerance", p.confinement_tolerance},
+          {"steady_state",
+           {{"enabled", p.steady_state.enabled},
+            {"window_periods", p.steady_state.window_periods},
+            {"min_periods", p.steady_state.min_periods},
+            {"tolerance", p.steady_state.tolerance}}},
           {"omegas", s.omegas},
           {"friction", s.friction},
           {"series", s.series == SeriesStorage::window ? "window" : "full"}};
@@ -211,7 +224,20 @@ Sweep sweep_from_json(const Json& j) {
   p.probe.layer_top = probe.at("layer_top");
   p.probe.section_thickness = probe.at("section_thickness");
   p.probe.slabs = probe.at("slabs");
-  p.servo = servo_from_json(j.at("servo"));
+  const Json& b = j.at("boundary");
+  p.boundary.kind = protocols::bottom_boundary_from_string(b.at("kind"));
+  const Json& ps = b.at("period_servo");
+  p.boundary.period_servo.gain_p = ps.at("gain_p");
+  p.boundary.period_servo.gain_i = ps.at("gain_i");
+  p.boundary.period_servo.max_speed = ps.at("max_speed");
+  p.boundary.reference = servo_from_json(b.at("reference_servo"));
+  p.boundary.settle_periods = b.at("settle_periods");
+  p.confinement_tolerance = j.at("confinement_tolerance");
+  const Json& ss = j.at("steady_state");
+  p.steady_state.enabled = ss.at("enabled");
+  p.steady_state.window_periods = ss.at("window_periods");
+  p.steady_state.min_periods = ss.at("min_periods");
+  p.steady_state.tolerance = ss.at("tolerance");
   s.omegas = j.at("omegas").get<std::vector<Real>>();
   s.friction = j.at("friction");
   s.series = j.at("series") == "full" ? SeriesStorage::full : SeriesStorage::window;

@@ -103,14 +103,15 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
                   "drive_strain", "omega_rad_s", "peak_height", "fate", "merged_into"});
   CsvTable softening({"sweep", "seed", "stress_Pa", "friction", "mode_id", "onset_strain",
                       "plateau_omega_rad_s", "threshold_omega_rad_s"});
-  CsvTable collapse({"sweep", "seed", "friction", "mode", "axis", "spread_scaled",
+  CsvTable collapse({"seed", "friction", "mode_id", "axis", "curves", "spread_scaled",
                      "spread_unscaled", "quality", "overlap_points_scaled",
-                     "overlap_points_unscaled", "note"});
+                     "overlap_points_unscaled"});
   CsvTable collapse_points(
-      {"sweep", "seed", "friction", "stress_Pa", "scaled_strain", "scaled_omega_rad_s"});
+      {"seed", "friction", "mode_id", "stress_Pa", "scaled_strain", "scaled_omega_rad_s"});
   CsvTable layer({"sweep", "seed", "stress_Pa", "friction", "amplitude_m", "drive_strain",
-                  "omega_rad_s", "local_strain", "coordination", "slipping_ratio", "v_local_m_s",
-                  "v_drive_m_s", "velocity_ratio"});
+                  "omega_rad_s", "local_strain", "coordination", "slipping_ratio", "v_drive_m_s",
+                  "v_local_paper_m_s", "velocity_ratio_paper", "v_local_peak_m_s",
+                  "velocity_ratio_peak"});
   Json summary = {
       {"workflow", workflow.name}, {"nodes", campaign.nodes.size()}, {"missing", report.missing}};
   Json sweeps = Json::object(), power_laws = Json::object(), collapses = Json::object();
@@ -225,26 +226,27 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
       }
       case StageKind::hertz_collapse: {
         const Artifact a = load_entry_artifact(store, n.key);
-        const std::string mode = std::to_string(a.summary.value("mode", 0));
         const std::string axis = a.summary.value("axis", "");
-        if (!a.summary.value("available", false)) {
-          collapse.add({c(at.sweep), seed, c(at.friction), mode, axis, "", "", "", "", "",
-                        c(a.summary.value("reason", ""))});
-          collapses[n.label] = {{"available", false}, {"reason", a.summary.value("reason", "")}};
-          break;
-        }
         const io::ColumnTable& t = a.table("collapse");
-        auto v = [&](const char* name) { return c(column(t, name).at(0)); };
-        collapse.add({c(at.sweep), seed, c(at.friction), mode, axis, v("spread_scaled"),
-                      v("spread_unscaled"), v("quality"), v("overlap_points_scaled"),
-                      v("overlap_points_unscaled"), ""});
-        collapses[n.label] = {{"available", true},
-                              {"spread_scaled", column(t, "spread_scaled").at(0)},
-                              {"quality", num(Json(column(t, "quality").at(0)))}};
+        Json branches = Json::array();
+        for (std::size_t r = 0; r < column(t, "mode_id").size(); ++r) {
+          auto v = [&](const char* name) { return c(column(t, name).at(r)); };
+          collapse.add({seed, c(at.friction), v("mode_id"), axis, v("curves"), v("spread_scaled"),
+                        v("spread_unscaled"), v("quality"), v("overlap_points_scaled"),
+                        v("overlap_points_unscaled")});
+          branches.push_back({{"mode_id", column(t, "mode_id").at(r)},
+                              {"curves", column(t, "curves").at(r)},
+                              {"spread_scaled", column(t, "spread_scaled").at(r)},
+                              {"quality", num(Json(column(t, "quality").at(r)))}});
+        }
+        collapses[n.label] = {{"available", a.summary.value("available", false)},
+                              {"branches", branches},
+                              {"reason", a.summary.value("reason", "")}};
         const io::ColumnTable& p = a.table("scaled");
         for (std::size_t r = 0; r < column(p, "stress").size(); ++r)
-          collapse_points.add({c(at.sweep), seed, c(at.friction), c(column(p, "stress")[r]),
-                               c(column(p, "scaled_strain")[r]), c(column(p, "scaled_omega")[r])});
+          collapse_points.add({seed, c(at.friction), c(column(p, "mode_id")[r]),
+                               c(column(p, "stress")[r]), c(column(p, "scaled_strain")[r]),
+                               c(column(p, "scaled_omega")[r])});
         break;
       }
       case StageKind::layer_stats: {
@@ -253,9 +255,9 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         const io::ColumnTable& t = a.table("layer");
         for (std::size_t r = 0; r < column(t, "amplitude").size(); ++r) {
           std::vector<std::string> row = {c(at.sweep), seed, c(at.stress), c(at.friction)};
-          for (const char* name :
-               {"amplitude", "drive_strain", "omega", "local_strain", "coordination",
-                "slipping_ratio", "v_local", "v_drive", "velocity_ratio"})
+          for (const char* name : {"amplitude", "drive_strain", "omega", "local_strain",
+                                   "coordination", "slipping_ratio", "v_drive", "v_local_paper",
+                                   "velocity_ratio_paper", "v_local_peak", "velocity_ratio_peak"})
             row.push_back(c(column(t, name)[r]));
           layer.add(std::move(row));
         }

@@ -250,6 +250,7 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
     last_checkpoint = steps_done;
   };
   const Real start_time = state.time;
+  dem::Stepper stepper(state, env.threads);  // one stepper for the whole chain of steps
   for (std::size_t k = next; k < n; ++k) {
     protocols::AcStepParams p = sw.step;
     p.omega = sw.omegas[k];
@@ -264,7 +265,7 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
                       msg("omega ", k + 1, "/", n)});
       }
     });
-    protocols::AcStepRecord r = protocols::run_ac_step(state, p, bridge.context);
+    protocols::AcStepRecord r = protocols::run_ac_step(stepper, p, bridge.context);
     result.steps += state.step - steps_before;
     if (bridge.stop.load()) {
       // The step is incomplete: it is recomputed from the last finished one after a restart.
@@ -291,9 +292,19 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
       return result;
     }
   }
+  std::int64_t unconfined = 0;
+  for (const protocols::AcStepRecord& r : records) unconfined += r.confined ? 0 : 1;
+  if (unconfined > 0 && env.warn)
+    env.warn(msg(node.label, ": ", unconfined, " of ", records.size(),
+                 " frequency steps lost their confinement (bottom-wall mean stress further than ",
+                 sw.step.confinement_tolerance * 100,
+                 " % from sigma); the peak search leaves them out"));
   Json meta = {{"stress", sw.step.stress},
                {"amplitude", sw.step.amplitude},
                {"friction", sw.friction},
+               {"boundary", protocols::to_string(sw.step.boundary.kind)},
+               {"confinement_tolerance", sw.step.confinement_tolerance},
+               {"unconfined_steps", unconfined},
                {"periods", sw.step.periods},
                {"averaging_periods", sw.step.averaging_periods},
                {"samples_per_period", sw.step.samples_per_period},

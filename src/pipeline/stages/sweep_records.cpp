@@ -45,12 +45,28 @@ struct ScalarField {
   }
 
 const ScalarField kScalars[] = {
-    GS_SCALAR(omega, "rad s-1", Real),        GS_SCALAR(amplitude, "m", Real),
-    GS_SCALAR(drive_strain, "", Real),        GS_SCALAR(start_time, "s", Real),
-    GS_SCALAR(mean_height, "m", Real),        GS_SCALAR(periods, "", int),
-    GS_SCALAR(averaging_periods, "", int),    GS_SCALAR(samples_per_period, "", int),
-    GS_SCALAR(layer_beads, "", std::int64_t), GS_SCALAR(layer_mass, "kg", Real),
+    GS_SCALAR(stress, "Pa", Real),
+    GS_SCALAR(omega, "rad s-1", Real),
+    GS_SCALAR(amplitude, "m", Real),
+    GS_SCALAR(drive_strain, "", Real),
+    GS_SCALAR(start_time, "s", Real),
+    GS_SCALAR(mean_height, "m", Real),
+    GS_SCALAR(periods, "", int),
+    GS_SCALAR(averaging_periods, "", int),
+    GS_SCALAR(samples_per_period, "", int),
+    GS_SCALAR(layer_beads, "", std::int64_t),
+    GS_SCALAR(layer_mass, "kg", Real),
     GS_SCALAR(sample_mass, "kg", Real),
+    GS_SCALAR(bottom_mean_stress, "Pa", Real),
+    GS_SCALAR(bottom_period_min, "Pa", Real),
+    GS_SCALAR(bottom_period_max, "Pa", Real),
+    GS_SCALAR(top_mean_stress, "Pa", Real),
+    GS_SCALAR(top_period_min, "Pa", Real),
+    GS_SCALAR(top_period_max, "Pa", Real),
+    GS_SCALAR(bottom_travel, "m", Real),
+    GS_SCALAR(confined, "", bool),
+    GS_SCALAR(dem_steps, "", std::int64_t),
+    GS_SCALAR(settled, "", bool),
 };
 #undef GS_SCALAR
 

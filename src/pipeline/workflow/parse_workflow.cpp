@@ -324,7 +324,33 @@ SweepSpec parse_sweep(JsonReader& r, const SampleSpec& samples, const dem::Mater
     l.slabs = int(probe->integer("slabs", l.slabs, 1, 10000));
     probe->finish();
   }
-  parse_servo(r, "servo", p.servo);
+  if (r.has("servo"))
+    r.fail("servo", "a servo",
+           "boundary.reference_servo (the bottom wall is now a choice: see "
+           "boundary.kind in docs/workflow-format.md)");
+  if (auto b = r.object("boundary")) {
+    protocols::BoundarySettings& bs = p.boundary;
+    bs.kind = protocols::bottom_boundary_from_string(
+        b->choice("kind", {"period_servo", "reference_servo", "fixed"}, to_string(bs.kind)));
+    if (auto ps = b->object("period_servo")) {
+      bs.period_servo.gain_p = ps->number("gain_p", bs.period_servo.gain_p, 1e-6, 2.0);
+      bs.period_servo.gain_i = ps->number("gain_i", bs.period_servo.gain_i, 0.0, 1.0);
+      bs.period_servo.max_speed = ps->positive_number("max_speed", bs.period_servo.max_speed);
+      ps->finish();
+    }
+    parse_servo(*b, "reference_servo", bs.reference);
+    bs.settle_periods = int(b->integer("settle_periods", bs.settle_periods, 0, 100000000));
+    b->finish();
+  }
+  p.confinement_tolerance = r.number("confinement_tolerance", p.confinement_tolerance, 1e-6, 1.0);
+  if (auto ss = r.object("steady_state")) {
+    protocols::SteadyStateEnd& e = p.steady_state;
+    e.enabled = ss->boolean("enabled", true);
+    e.window_periods = int(ss->integer("window_periods", e.window_periods, 2, 100000));
+    e.min_periods = int(ss->integer("min_periods", e.min_periods, 0, 100000000));
+    e.tolerance = ss->number("tolerance", e.tolerance, 1e-6, 1.0);
+    ss->finish();
+  }
   s.series = r.choice("series", {"window", "full"}, "window") == "full" ? SeriesStorage::full
                                                                         : SeriesStorage::window;
   s.checkpoint_every = int(r.integer("checkpoint_every", s.checkpoint_every, 1, 100000000));
@@ -359,6 +385,7 @@ void parse_analysis(JsonReader& r, AnalysisSpec& a) {
     if (!(p.omega_max > p.omega_min))
       s->fail("omega_max", msg(p.omega_max), msg("a value above omega_min = ", p.omega_min));
     p.power_spectrum = s->boolean("power_spectrum", p.power_spectrum);
+    a.include_unconfined = s->boolean("include_unconfined", a.include_unconfined);
     s->finish();
   }
   if (auto s = r.object("tracking")) {
@@ -393,6 +420,10 @@ void parse_analysis(JsonReader& r, AnalysisSpec& a) {
                                   "uniaxial_strain") == "paper_as_written"
                             ? analysis::CompressionRelation::PaperAsWritten
                             : analysis::CompressionRelation::UniaxialStrain;
+    a.shear_relation = s->choice("shear_relation", {"engineering_strain", "paper_as_written"},
+                                 "engineering_strain") == "paper_as_written"
+                           ? analysis::ShearRelation::PaperAsWritten
+                           : analysis::ShearRelation::EngineeringStrain;
     a.power_law_confidence = s->number("confidence", a.power_law_confidence, 0.0, 1.0);
     if (!(a.power_law_confidence > 0 && a.power_law_confidence < 1))
       s->fail("confidence", msg(a.power_law_confidence), "a level in (0, 1)");

@@ -65,15 +65,21 @@ struct AnalysisSpec {
   int harmonics = 1;
   analysis::EdgeMode edge = analysis::EdgeMode::Trim;
   analysis::PeakOptions peaks;  ///< omega_max defaults to the paper's 2.5e5 rad/s
+  /// Whether the peak search (and so mode tracking, softening onsets, the collapse and the layer
+  /// statistics) also uses steps flagged for lost confinement.
+  bool include_unconfined = false;
   analysis::TrackingOptions tracking;
   analysis::SofteningOptions softening;
   StrainAxisChoice softening_axis = StrainAxisChoice::local_strain;
   analysis::HertzScalingOptions hertz;
   StrainAxisChoice hertz_axis = StrainAxisChoice::local_strain;
-  int hertz_mode = 0;  ///< tracked mode id collapsed across stresses (0: the first resonance)
+  int hertz_mode = 0;  ///< tracked mode id whose resonance layer_stats reports (0: the first)
   /// Eq. (6) read for uniaxial strain, since x and z are periodic (lateral strain zero); the
   /// protocol command uses the same reading. "paper_as_written" gives the printed form.
   analysis::CompressionRelation moduli_relation = analysis::CompressionRelation::UniaxialStrain;
+  /// Eq. (7) read with Delta x / l_y the engineering shear strain (G = slope); "paper_as_written"
+  /// gives the printed sigma_yx = 2 G eps_yx (G = slope / 2). Both are reported.
+  analysis::ShearRelation shear_relation = analysis::ShearRelation::EngineeringStrain;
   Real power_law_confidence = 0.95;
 };
 

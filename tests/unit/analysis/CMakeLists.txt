@@ -3,6 +3,7 @@ grainsweep_add_test(NAME test_analysis LABEL unit LIBS grainsweep_analysis SOURC
   test_detrend.cpp
   test_sine_fit.cpp
   test_local_strain.cpp
+  test_steady_state.cpp
   test_spectrum.cpp
   test_peaks.cpp
   test_mode_tracking.cpp

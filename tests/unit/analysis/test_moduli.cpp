@@ -45,7 +45,8 @@ TEST(Moduli, LinearElasticSolidUnderUniaxialStrain) {
   const auto e = protocol_strain(1e-6, 100);
   const auto sc = line(e, solid.p_wave(), 6.95e5);
   const auto ss = line(e, 2 * solid.g(), 0.0);
-  const ElasticModuli m = elastic_moduli({e, sc}, {e, ss}, CompressionRelation::UniaxialStrain);
+  const ElasticModuli m = elastic_moduli({e, sc}, {e, ss}, CompressionRelation::UniaxialStrain,
+                                         ShearRelation::PaperAsWritten);
   EXPECT_NEAR(m.young, solid.young, 1e-9 * solid.young);
   EXPECT_NEAR(m.poisson, solid.poisson, 1e-9);
   EXPECT_NEAR(m.bulk, solid.k(), 1e-9 * solid.k());
@@ -60,11 +61,41 @@ TEST(Moduli, LinearElasticSolidUnderUniaxialStrain) {
   EXPECT_NEAR(m.compression.r_squared, 1.0, 1e-12);
 }
 
+TEST(Moduli, ShearSlopeIsGForTheEngineeringStrainAndTwiceGAsPrinted) {
+  // Simple shear of an isotropic solid: the top moves by dx over a height l_y, so that
+  // gamma = dx / l_y is the engineering strain and sigma_yx = G gamma (the tensor strain is
+  // gamma / 2). A cycle recorded as the paper does, eps_yx = dx / l_y, has slope G.
+  const Solid solid{2.1e8, 0.22};
+  const double l_y = 1e-2;
+  std::vector<double> dx, shear_strain;
+  for (double x : protocol_strain(1e-8, 100)) {
+    dx.push_back(x);
+    shear_strain.push_back(x / l_y);
+  }
+  std::vector<double> sigma_yx;
+  for (double gamma : shear_strain) sigma_yx.push_back(solid.g() * gamma);
+  const auto e = protocol_strain(1e-6, 100);
+  const auto sc = line(e, solid.p_wave(), 6.95e5);
+  const ElasticModuli physical =
+      elastic_moduli({e, sc}, {shear_strain, sigma_yx}, CompressionRelation::UniaxialStrain);
+  EXPECT_EQ(physical.shear_relation, ShearRelation::EngineeringStrain);
+  EXPECT_NEAR(physical.shear_modulus, solid.g(), 1e-9 * solid.g());
+  EXPECT_NEAR(physical.bulk, solid.k(), 1e-9 * solid.k());
+  EXPECT_NEAR(physical.poisson, solid.poisson, 1e-9);
+  // The printed reading halves G; with the same P-wave modulus K = M - 4G/3 then rises.
+  const ElasticModuli printed =
+      elastic_moduli({e, sc}, {shear_strain, sigma_yx}, CompressionRelation::UniaxialStrain,
+                     ShearRelation::PaperAsWritten);
+  EXPECT_NEAR(printed.shear_modulus, 0.5 * solid.g(), 1e-9 * solid.g());
+  EXPECT_NEAR(printed.bulk, solid.p_wave() - 4.0 / 3.0 * 0.5 * solid.g(), 1e-9 * solid.k());
+}
+
 TEST(Moduli, PaperEquationAsWritten) {
   const Solid solid{3.0e8, 0.3};
   const auto e = protocol_strain(2e-6, 50);
-  const ElasticModuli m = elastic_moduli({e, line(e, solid.paper_compression(), 1e5)},
-                                         {e, line(e, 2 * solid.g(), 0.0)});
+  const ElasticModuli m =
+      elastic_moduli({e, line(e, solid.paper_compression(), 1e5)}, {e, line(e, 2 * solid.g(), 0.0)},
+                     CompressionRelation::PaperAsWritten, ShearRelation::PaperAsWritten);
   EXPECT_EQ(m.relation, CompressionRelation::PaperAsWritten);
   EXPECT_NEAR(m.young, solid.young, 1e-9 * solid.young);
   EXPECT_NEAR(m.poisson, solid.poisson, 1e-9);
@@ -108,23 +139,26 @@ TEST(Moduli, EllipticalLoopHysteresis) {
 
 TEST(Moduli, UnphysicalPoissonRatioIsRefusedWithAReason) {
   const auto e = protocol_strain(1e-6, 20);
-  // Paper relation: ν = 1 − M/(3S); M = S gives ν = 2/3 > 0.5.
+  // Paper relations (G = S/2): ν = 1 − M/(3S); M = S gives ν = 2/3 > 0.5.
   try {
-    elastic_moduli({e, line(e, 1e8, 0)}, {e, line(e, 1e8, 0)});
+    elastic_moduli({e, line(e, 1e8, 0)}, {e, line(e, 1e8, 0)}, CompressionRelation::PaperAsWritten,
+                   ShearRelation::PaperAsWritten);
     FAIL() << "ν = 2/3 accepted";
   } catch (const InputError& err) {
     EXPECT_NE(std::string(err.what()).find("Poisson ratio"), std::string::npos) << err.what();
     EXPECT_EQ(std::string(err.what()).find("nan"), std::string::npos) << err.what();
   }
   // Uniaxial relation: M/G = 1 has no solution; M/G = 1.2 gives ν < −1.
-  EXPECT_THROW(elastic_moduli({e, line(e, 1e8, 0)}, {e, line(e, 2e8, 0)},
+  EXPECT_THROW(elastic_moduli({e, line(e, 1e8, 0)}, {e, line(e, 1e8, 0)},
                               CompressionRelation::UniaxialStrain),
                InputError);
-  EXPECT_THROW(elastic_moduli({e, line(e, 1.2e8, 0)}, {e, line(e, 2e8, 0)},
+  EXPECT_THROW(elastic_moduli({e, line(e, 1.2e8, 0)}, {e, line(e, 1e8, 0)},
                               CompressionRelation::UniaxialStrain),
                InputError);
-  // Paper relation: M > 6S gives ν < −1.
-  EXPECT_THROW(elastic_moduli({e, line(e, 7e8, 0)}, {e, line(e, 1e8, 0)}), InputError);
+  // Paper relations: M > 6S gives ν < −1.
+  EXPECT_THROW(elastic_moduli({e, line(e, 7e8, 0)}, {e, line(e, 1e8, 0)},
+                              CompressionRelation::PaperAsWritten, ShearRelation::PaperAsWritten),
+               InputError);
   // Opposite sign conventions.
   EXPECT_THROW(elastic_moduli({e, line(e, -4e8, 0)}, {e, line(e, 1e8, 0)}), InputError);
 }

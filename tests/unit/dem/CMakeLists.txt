@@ -5,5 +5,6 @@ grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_motion_law.cpp
   test_neighbor_list.cpp
   test_pair_kernel.cpp
+  test_period_servo.cpp
   test_random_packing.cpp
 )

@@ -32,7 +32,7 @@ std::set<std::string> changed(const std::map<std::string, std::string>& a,
 TEST(CampaignKeys, KeyIsTheHashOfTheCanonicalRecord) {
   // Written out by hand: sorted keys, no spaces, shortest doubles.
   const std::string record =
-      R"({"inputs":["ab","cd"],"kind":"peaks","params":{"a":0.5,"b":[1,2]},"schema":1,"version":1})";
+      R"({"inputs":["ab","cd"],"kind":"peaks","params":{"a":0.5,"b":[1,2]},"schema":1,"version":2})";
   json params = json::object();
   params["b"] = {1, 2};
   params["a"] = 0.5;
@@ -57,7 +57,9 @@ TEST(CampaignKeys, ExpansionHasTheDocumentedNodes) {
   EXPECT_EQ(count[StageKind::mode_tracking], 2);
   EXPECT_EQ(count[StageKind::layer_stats], 2);
   EXPECT_EQ(count[StageKind::hertz_collapse], 1);
-  EXPECT_EQ(c.nodes.size(), 27u);
+  EXPECT_EQ(count[StageKind::mode_shapes], 4);
+  EXPECT_EQ(count[StageKind::resonance_modulus], 2);
+  EXPECT_EQ(c.nodes.size(), 33u);
   std::set<std::string> keys;
   for (std::size_t k = 0; k < c.nodes.size(); ++k) {
     EXPECT_EQ(c.nodes[k].key.size(), 64u);
@@ -80,7 +82,13 @@ TEST(CampaignKeys, AnalysisParameterChangesOnlyAnalysisKeys) {
                                           "modes/main/s3/400kPa/mu=0.22",
                                           "layer/main/s3/100kPa/mu=0.22",
                                           "layer/main/s3/400kPa/mu=0.22",
-                                          "collapse/main/s3/mu=0.22"};
+                                          "resonance-modulus/main/s3/100kPa/mu=0.22",
+                                          "resonance-modulus/main/s3/400kPa/mu=0.22",
+                                          "mode-shapes/main/s3/100kPa/A=2e-07/mu=0.22",
+                                          "mode-shapes/main/s3/100kPa/A=2e-06/mu=0.22",
+                                          "mode-shapes/main/s3/400kPa/A=2e-07/mu=0.22",
+                                          "mode-shapes/main/s3/400kPa/A=2e-06/mu=0.22",
+                                          "collapse/s3/mu=0.22"};
   EXPECT_EQ(changed(before, after), expected);
 }
 
@@ -91,12 +99,13 @@ TEST(CampaignKeys, OneAmplitudeChangesOnlyItsSweepAndWhatDependsOnIt) {
   const auto after = keys_by_label(doc);
   std::set<std::string> expected;
   for (const char* s : {"100kPa", "400kPa"}) {
-    for (const char* kind : {"sweep", "spectrum", "peaks"})
+    for (const char* kind : {"sweep", "spectrum", "peaks", "mode-shapes"})
       expected.insert(std::string(kind) + "/main/s3/" + s + "/A=3e-06/mu=0.22");
     expected.insert(std::string("modes/main/s3/") + s + "/mu=0.22");
     expected.insert(std::string("layer/main/s3/") + s + "/mu=0.22");
+    expected.insert(std::string("resonance-modulus/main/s3/") + s + "/mu=0.22");
   }
-  expected.insert("collapse/main/s3/mu=0.22");
+  expected.insert("collapse/s3/mu=0.22");
   EXPECT_EQ(changed(before, after), expected);
 }
 

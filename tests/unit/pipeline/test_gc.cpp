@@ -29,17 +29,18 @@ TEST(Gc, RemovesWhatNoGivenWorkflowReferences) {
   EXPECT_EQ(report.dem_states, 1);
   EXPECT_EQ(report.peak_dem_states, 1);
   ASSERT_TRUE(test::run_in_process(b, cache, rb).complete());
-  EXPECT_EQ(rb.ran.size(), 3u);  // peaks, modes, layer (no collapse with one stress)
+  // peaks, mode shapes, modes, layer, resonance modulus (no collapse with one stress)
+  EXPECT_EQ(rb.ran.size(), 5u);
 
   const Campaign ca = expand(parse_workflow(a)), cb = expand(parse_workflow(b));
   std::set<std::string> keys_b;
   for (const NodeSpec& n : cb.nodes) keys_b.insert(n.key);
   CacheStore store(cache);
   const GcReport dry = collect_garbage(store, {cb}, true);
-  EXPECT_EQ(dry.entries_removed, 3);  // a's peaks, modes and layer entries
-  EXPECT_EQ(store.entry_keys().size(), ca.nodes.size() + 3);
+  EXPECT_EQ(dry.entries_removed, 5);  // a's entries of those five
+  EXPECT_EQ(store.entry_keys().size(), ca.nodes.size() + 5);
   const GcReport r = collect_garbage(store, {cb}, false);
-  EXPECT_EQ(r.entries_removed, 3);
+  EXPECT_EQ(r.entries_removed, 5);
   EXPECT_EQ(r.entries_kept, int(cb.nodes.size()));
   const auto left = store.entry_keys();
   EXPECT_EQ(std::set<std::string>(left.begin(), left.end()), keys_b);

@@ -22,7 +22,7 @@ TEST(Incremental, OnlyChangedNodesRerun) {
   const RunReport r1 = test::run_in_process(doc, cache, first);
   ASSERT_TRUE(first.failed.empty()) << first.failed.front();
   ASSERT_TRUE(r1.complete());
-  EXPECT_EQ(r1.count(NodeOutcome::ran), 27);
+  EXPECT_EQ(r1.count(NodeOutcome::ran), 33);
   // The limiter: never more DEM states alive than tokens, tokens x stepper threads <= threads.
   EXPECT_LE(r1.peak_dem_states, r1.dem_states);
   EXPECT_LE(r1.dem_states * r1.stepper_threads, r1.threads);
@@ -30,9 +30,10 @@ TEST(Incremental, OnlyChangedNodesRerun) {
   test::Recorder second;
   const RunReport r2 = test::run_in_process(doc, cache, second);
   EXPECT_TRUE(second.ran.empty());
-  EXPECT_EQ(r2.count(NodeOutcome::cached), 27);
+  EXPECT_EQ(r2.count(NodeOutcome::cached), 33);
 
-  // Analysis-only change: the peak threshold feeds peaks, modes, layer statistics, collapse.
+  // Analysis-only change: the peak threshold feeds peaks, mode shapes, modes, layer statistics,
+  // collapse.
   doc["analysis"]["peaks"]["min_relative_prominence"] = 0.2;
   test::Recorder third;
   const RunReport r3 = test::run_in_process(doc, cache, third);
@@ -44,9 +45,15 @@ TEST(Incremental, OnlyChangedNodesRerun) {
                                                "modes/main/s3/400kPa/mu=0.22",
                                                "layer/main/s3/100kPa/mu=0.22",
                                                "layer/main/s3/400kPa/mu=0.22",
-                                               "collapse/main/s3/mu=0.22"};
+                                               "resonance-modulus/main/s3/100kPa/mu=0.22",
+                                               "resonance-modulus/main/s3/400kPa/mu=0.22",
+                                               "mode-shapes/main/s3/100kPa/A=2e-07/mu=0.22",
+                                               "mode-shapes/main/s3/100kPa/A=2e-06/mu=0.22",
+                                               "mode-shapes/main/s3/400kPa/A=2e-07/mu=0.22",
+                                               "mode-shapes/main/s3/400kPa/A=2e-06/mu=0.22",
+                                               "collapse/s3/mu=0.22"};
   EXPECT_EQ(third.ran, analysis_only);
-  EXPECT_EQ(r3.count(NodeOutcome::cached), 27 - 9);
+  EXPECT_EQ(r3.count(NodeOutcome::cached), 33 - 15);
   for (const NodeSpec& n : expand(parse_workflow(doc)).nodes)
     if (third.ran.count(n.label)) {
       EXPECT_FALSE(n.dem()) << n.label;
@@ -58,12 +65,13 @@ TEST(Incremental, OnlyChangedNodesRerun) {
   test::run_in_process(doc, cache, fourth);
   std::set<std::string> expected;
   for (const char* s : {"100kPa", "400kPa"}) {
-    for (const char* kind : {"sweep", "spectrum", "peaks"})
+    for (const char* kind : {"sweep", "spectrum", "peaks", "mode-shapes"})
       expected.insert(std::string(kind) + "/main/s3/" + s + "/A=3e-06/mu=0.22");
     expected.insert(std::string("modes/main/s3/") + s + "/mu=0.22");
     expected.insert(std::string("layer/main/s3/") + s + "/mu=0.22");
+    expected.insert(std::string("resonance-modulus/main/s3/") + s + "/mu=0.22");
   }
-  expected.insert("collapse/main/s3/mu=0.22");
+  expected.insert("collapse/s3/mu=0.22");
   EXPECT_EQ(fourth.ran, expected);
 }
 
