@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "cli/bench_command.hpp"
+#include "cli/import_command.hpp"
 #include "cli/protocol_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/scene_command.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   gs::cli::add_scene_command(app);
   gs::cli::add_bench_command(app);
+  gs::cli::add_import_command(app);
   gs::cli::add_protocol_command(app);
   gs::cli::add_run_command(app);
   gs::cli::add_workflow_commands(app);

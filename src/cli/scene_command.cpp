@@ -8,6 +8,7 @@
 #include "cli/embedded_defaults.hpp"
 #include "dem/observe/observables.hpp"
 #include "dem/stepper.hpp"
+#include "io/contact_csv.hpp"
 #include "io/csv_writer.hpp"
 #include "io/scene_json.hpp"
 
@@ -19,6 +20,7 @@ struct SceneOptions {
   std::string file;
   int threads = 0;
   bool quiet = false;
+  bool evaluate = false;  // steps = 0 whatever the scene says
 };
 
 void print_state(const dem::DemState& s) {
@@ -58,6 +60,7 @@ void print_summary(const dem::DemState& s) {
 int run_scene(const SceneOptions& opt) {
   io::Scene scene = opt.file.empty() ? io::parse_scene(io::Json::parse(kDefaultSceneJson))
                                      : io::load_scene(opt.file);
+  if (opt.evaluate) scene.steps = 0;
   const int threads = opt.threads > 0 ? opt.threads : scene.threads;
   dem::DemState& s = scene.state;
   std::printf("grainsweep scene: %s\n",
@@ -70,18 +73,28 @@ int run_scene(const SceneOptions& opt) {
 
   std::unique_ptr<io::ParticleCsv> particle_csv;
   std::unique_ptr<io::WallCsv> wall_csv;
+  std::unique_ptr<io::ContactCsv> contact_csv;
+  std::unique_ptr<io::BeadForceCsv> bead_force_csv;
   if (!scene.output.directory.empty()) {
-    std::filesystem::create_directories(scene.output.directory);
+    const std::string& dir = scene.output.directory;
+    std::filesystem::create_directories(dir);
     if (scene.output.particles)
-      particle_csv = std::make_unique<io::ParticleCsv>(scene.output.directory + "/particles.csv");
-    if (scene.output.walls)
-      wall_csv = std::make_unique<io::WallCsv>(scene.output.directory + "/walls.csv");
+      particle_csv = std::make_unique<io::ParticleCsv>(dir + "/particles.csv");
+    if (scene.output.walls) wall_csv = std::make_unique<io::WallCsv>(dir + "/walls.csv");
+    if (scene.output.contacts)
+      contact_csv = std::make_unique<io::ContactCsv>(dir + "/contacts.csv");
+    if (scene.output.bead_forces)
+      bead_force_csv = std::make_unique<io::BeadForceCsv>(dir + "/bead_forces.csv");
   }
   dem::Stepper stepper(s, threads);
-  stepper.evaluate_forces();  // set-up, outside the timed loop
+  // Each output chunk's last step is recorded for these (the steps in between are not).
+  stepper.set_record_contacts(contact_csv || bead_force_csv);
+  stepper.evaluate_forces();  // set-up, outside the timed loop; with steps 0 the only evaluation
   auto write = [&] {
     if (particle_csv) particle_csv->write(s);
     if (wall_csv) wall_csv->write(s);
+    if (contact_csv) contact_csv->write(s, stepper.candidates(), stepper.contact_record());
+    if (bead_force_csv) bead_force_csv->write(s, stepper.contact_record());
   };
   write();
   const std::int64_t chunk =
@@ -99,6 +112,8 @@ int run_scene(const SceneOptions& opt) {
   }
   if (particle_csv) particle_csv->close();
   if (wall_csv) wall_csv->close();
+  if (contact_csv) contact_csv->close();
+  if (bead_force_csv) bead_force_csv->close();
   print_summary(s);
   const double speed =
       wall_seconds > 0 ? double(done) * double(s.particles.size()) / wall_seconds : 0;
@@ -117,6 +132,9 @@ void add_scene_command(CLI::App& app) {
   cmd->add_option("file", opt->file, "Scene JSON (docs/scene-format.md)");
   cmd->add_option("--threads,-j", opt->threads, "Worker threads (default: the scene's)");
   cmd->add_flag("--quiet,-q", opt->quiet, "Print only the summary");
+  cmd->add_flag("--evaluate", opt->evaluate,
+                "Only evaluate the forces of the state as given (steps 0: no history increment) "
+                "and write the outputs of step 0");
   cmd->callback([opt] { run_scene(*opt); });
 }
 

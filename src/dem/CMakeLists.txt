@@ -6,9 +6,11 @@ add_library(grainsweep_dem STATIC
   neighbor/contact_candidates.cpp
   neighbor/neighbor_list.cpp
   neighbor/spatial_order.cpp
+  observe/contact_report.cpp
   observe/observables.cpp
   simd/pair_kernel_avx512.cpp
   simd/simd_level.cpp
+  state/pair_history.cpp
   stepper.cpp
   walls/motion_law.cpp
   walls/wall_motion.cpp

@@ -41,7 +41,9 @@ void for_each_block(std::size_t n, int threads, BlockSchedule& schedule, F&& bod
 
 /// A bead touching a wall (a minority of beads): kept out of line so that the bead pass around
 /// it stays small enough for the compiler to inline everything else. The wall is a plane of the
-/// bead material with inward normal (0, n_y, 0); lever arms R - delta/2.
+/// bead material with inward normal (0, n_y, 0). The tangential spring acts at lever R - delta/2,
+/// the rolling torque with lever R, as in LIGGGHTS 3.8 (surface_model_default.h,
+/// rolling_model_cdt.h: reff = radius for a wall); measured against it in ARCHITECTURE.md.
 template <class Model>
 [[gnu::noinline]] ContactResult wall_contact(const ContactConstants& c,
                                              const ContactCoefficients& cc, Real dt, Real n_y,
@@ -49,7 +51,7 @@ template <class Model>
                                              const Vec3& omega, Vec3& xi) {
   const Real lever = radius - 0.5 * overlap;
   return evaluate_contact<Model>(c, cc, dt, Vec3(0, n_y, 0), overlap, v_rel, omega, Vec3::Zero(),
-                                 lever, 0.0, lever, xi);
+                                 lever, 0.0, radius, xi);
 }
 
 /// Largest squared displacement of a block's beads since the thin list's build, measured from a
@@ -138,6 +140,17 @@ void Stepper::prepare() {
     for (auto& h : s.wall_contacts.tangential_displacement)
       std::fill(h.begin(), h.end(), Vec3::Zero());
   }
+  load_force_.clear();
+  load_keep_.clear();
+  if (!s.loads.empty()) {
+    load_force_.assign(n, Row{});
+    load_keep_.assign(n, RowBits{-1, -1, -1, -1});
+    for (std::size_t k = 0; k < s.loads.external_force.size(); ++k)
+      load_force_[k] = row(s.loads.external_force[k]);
+    for (std::size_t k = 0; k < s.loads.zeroed_force_axes.size(); ++k)
+      for (int a = 0; a < 3; ++a)
+        if (s.loads.zeroed_force_axes[k] & (1u << a)) load_keep_[k][a] = 0;
+  }
   refresh_pair_beads();
   rebuild_candidates();
 }
@@ -224,17 +237,25 @@ void Stepper::evaluate_forces() {
     prepare();
     std::visit(
         [&](auto m) {
-          // History must not advance in an evaluation that takes no time step.
+          // The increment v_t dt is zero here, so the springs act with the history as given;
+          // the kernels still project it onto the tangent plane and, at the Coulomb limit, cut
+          // it back, which is kept out of the state: an evaluation takes no time step.
           const auto pair_history = state_.pairs.tangential_displacement;
-          const WallContacts wall_history = state_.wall_contacts;
-          compute_forces<decltype(m)>(false, false);
-          store_pair_history();  // the statuses are kept
+          const auto wall_history_bottom = state_.wall_contacts.tangential_displacement[0];
+          const auto wall_history_top = state_.wall_contacts.tangential_displacement[1];
+          if (state_.loads.empty())
+            compute_forces<decltype(m), false>(false, false, 0.0);
+          else
+            compute_forces<decltype(m), true>(false, false, 0.0);
+          store_pair_history();  // the statuses of this evaluation are kept
           state_.pairs.tangential_displacement = pair_history;
-          state_.wall_contacts = wall_history;
+          state_.wall_contacts.tangential_displacement[0] = wall_history_bottom;
+          state_.wall_contacts.tangential_displacement[1] = wall_history_top;
         },
         model);
   });
-  for (int w = 0; w < 2; ++w) update_servo(state_.walls[w], w, state_.box, state_.settings.dt);
+  // No servo update here: a servo wall takes its first step at the state's velocity (as the
+  // beads take theirs with the state's velocities); it chooses the next one after that step.
   state_.forces_valid = true;
 }
 
@@ -243,11 +264,17 @@ std::int64_t Stepper::run(std::int64_t steps, const std::atomic<bool>* stop) {
   const ModelVariant model = select_model(make_contact_constants(state_.material));
   return arena_.execute([&] {
     prepare();
-    return std::visit([&](auto m) { return run_model<decltype(m)>(steps, stop); }, model);
+    return std::visit(
+        [&](auto m) {
+          // Chosen once per run, like the contact model: no per-bead test for absent loads.
+          return state_.loads.empty() ? run_model<decltype(m), false>(steps, stop)
+                                      : run_model<decltype(m), true>(steps, stop);
+        },
+        model);
   });
 }
 
-template <class Model>
+template <class Model, bool Loads>
 std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* stop) {
   DemState& s = state_;
   Particles& p = s.particles;
@@ -305,7 +332,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     }
     // A stop request seen here ends the run after this step; one seen later waits a step.
     const bool drift_next = done + 1 < steps && !(stop && stop->load(std::memory_order_relaxed));
-    compute_forces<Model>(true, drift_next);
+    compute_forces<Model, Loads>(true, drift_next, dt);
     for (int w = 0; w < 2; ++w) update_servo(s.walls[w], w, s.box, dt);
     s.time += dt;
     ++s.step;
@@ -317,8 +344,8 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
   return done;
 }
 
-template <class Model>
-void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
+template <class Model, bool Loads>
+void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real history_dt) {
   DemState& s = state_;
   Particles& p = s.particles;
   ContactCandidates& cand = candidates_;
@@ -337,7 +364,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
   // blocks of a run whose beads earlier runs read (as j partners) must wait for those runs'
   // kernels (see the two branches below).
   const PairKernelArgs pair_args =
-      pair_kernel_args(c, dt, overlap_limit, pair_beads_.data(), cand.lanes);
+      pair_kernel_args(c, history_dt, overlap_limit, pair_beads_.data(), cand.lanes);
   const PairPass pair_pass = pair_pass_for<Model>(isa_);
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
@@ -345,6 +372,17 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
     return pair_pass(pair_args, block_groups_[b], block_groups_[b + 1]);
   };
   const bool gravity = s.settings.gravity != Vec3::Zero();
+  // Only a run's last evaluation is recorded, and only on request (an output step).
+  const bool record = record_contacts_ && !drift_next;
+  if (record) {
+    record_.contact_force.assign(n, Vec3::Zero());
+    record_.contact_torque.assign(n, Vec3::Zero());
+    for (int side = 0; side < 2; ++side) {
+      record_.wall_force[side].assign(n, Vec3::Zero());
+      record_.wall_torque[side].assign(n, Vec3::Zero());
+    }
+  }
+  record_.valid = false;
   const auto bead_block = [&](std::size_t b, bool drift) {
     const std::size_t begin = b * kBeadBlock, end = std::min(n, begin + kBeadBlock);
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
@@ -381,8 +419,12 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
         Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
         if (overlap > 0) {
           const ContactResult res =
-              wall_contact<Model>(c, wall_coefficients_[k], dt, n_y, overlap, r,
+              wall_contact<Model>(c, wall_coefficients_[k], history_dt, n_y, overlap, r,
                                   vec3(v) - wall_velocity[side], vec3(w), xi);
+          if (record) {
+            record_.wall_force[side][k] = res.force;
+            record_.wall_torque[side][k] = res.torque_i;
+          }
           f += row(res.force);
           t += row(res.torque_i);
           wall_force[side] -= res.force;
@@ -396,9 +438,14 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
           s.wall_contacts.status[side][k] = ContactStatus::open;
         }
       }
+      const Row f_contact = f;
       f += air_damping_force(c.air_damping, v);
       // Adding a zero gravity force would change no bit (f is never -0).
       if (gravity) f += row(p.mass[k] * s.settings.gravity);
+      if constexpr (Loads) {
+        f += load_force_[k];
+        f = keep(f, load_keep_[k]);  // fix setforce: the held components are +0
+      }
       if (second_half_kick) half_kick(v, w, f, t, dt);
       // One test for all values: a sum is finite only if every term is (an overflow of the sum
       // would need magnitudes near 1e308, far outside any physical state).
@@ -411,6 +458,10 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
       if (!drift || bead_fault) {
         p.force[k] = vec3(f);
         p.torque[k] = vec3(t);
+        if (record) {
+          record_.contact_force[k] = vec3(f_contact);
+          record_.contact_torque[k] = vec3(t);
+        }
       }
       // A faulty bead keeps the state its fault was found in, for the error report.
       if (drift && !bead_fault) {
@@ -517,6 +568,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next) {
     s.walls[side].force = total;
     s.walls[side].contacts = contacts;
   }
+  record_.valid = record;
   if (fault_.exchange(false)) {
     store_pair_history();
     store_bead_state();

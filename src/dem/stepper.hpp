@@ -11,6 +11,7 @@
 #include "dem/block_schedule.hpp"
 #include "dem/integrate/row.hpp"
 #include "dem/material.hpp"
+#include "dem/observe/contact_record.hpp"
 #include "dem/simd/pair_kernel.hpp"
 #include "dem/simd/simd_level.hpp"
 #include "dem/state/dem_state.hpp"
@@ -41,9 +42,16 @@ class Stepper {
   /// The thin contact list of the last force evaluation (for benchmarks and tests).
   const ContactCandidates& candidates() const { return candidates_; }
 
-  /// Evaluates the forces of the current state without advancing time or contact history
-  /// (what velocity Verlet needs before its first step).
+  /// Evaluates the forces of the state exactly as it is, without advancing time or contact
+  /// history (what velocity Verlet needs before its first step): the springs act with the
+  /// history as given (no v_t dt increment, as LIGGGHTS' set-up), the damping with the given
+  /// bead and wall velocities. A servo wall keeps its velocity for the first step.
   void evaluate_forces();
+
+  /// With recording on, each run's last force evaluation (and evaluate_forces) fills
+  /// contact_record(): per-bead contact sums and wall contact forces for output. Off by default.
+  void set_record_contacts(bool on) { record_contacts_ = on; }
+  const ContactRecord& contact_record() const { return record_; }
 
   DemState& state() { return state_; }
   const DemState& state() const { return state_; }
@@ -56,11 +64,14 @@ class Stepper {
   const StepperTimers& timers() const { return timers_; }
 
  private:
-  template <class Model>
+  /// Loads: the state has external forces or force constraints (BeadLoads); without them the
+  /// bead pass is compiled without that code.
+  template <class Model, bool Loads>
   std::int64_t run_model(std::int64_t steps, const std::atomic<bool>* stop);
-  template <class Model>
   /// drift_next: also do the first half (kick and drift) of the next step, see run_model.
-  void compute_forces(bool second_half_kick, bool drift_next);
+  /// history_dt: the time step of the tangential history increment (0: the history as given).
+  template <class Model, bool Loads>
+  void compute_forces(bool second_half_kick, bool drift_next, Real history_dt);
   void prepare();
   void rebuild_candidates();
   void refresh_pair_beads();  // pair_beads_ from the state
@@ -104,6 +115,12 @@ class Stepper {
   Real candidate_rounding_ = 0;     // max |x - float(x)| over those positions [m]
   Real candidate_list_offset_ = 0;  // max distance from them to state_.position_at_build [m]
   std::vector<ContactCoefficients> wall_coefficients_;  // per bead
+  // The state's BeadLoads as rows for the bead pass (sized per bead only when it has loads):
+  // the external force, and a bit mask keeping the force components that are not held at zero.
+  std::vector<Row> load_force_;
+  std::vector<RowBits> load_keep_;
+  bool record_contacts_ = false;
+  ContactRecord record_;
   // Per-block partial results, reduced in block order (deterministic for any thread count).
   std::vector<Vec3> block_wall_force_[2];
   std::vector<Index> block_wall_contacts_[2];

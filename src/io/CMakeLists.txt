@@ -1,6 +1,9 @@
 add_library(grainsweep_io STATIC
   json_reader.cpp
   scene_json.cpp
+  scene_contacts.cpp
+  contact_csv.cpp
+  lammps_import.cpp
   csv_writer.cpp
   lammps_data.cpp
   scene_writer.cpp

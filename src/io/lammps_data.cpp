@@ -1,12 +1,28 @@
 #include "io/lammps_data.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <numbers>
 
 #include "core/error.hpp"
 
 namespace gs::io {
+
+namespace {
+
+/// The material's density where the bead's mass is the one Particles::add gives it (every
+/// bead of a scene), so that the density reads back exactly; else the bead's mass over volume.
+double bead_density(const dem::DemState& s, std::size_t k) {
+  const dem::Particles& p = s.particles;
+  dem::Particles check;
+  check.add(0, p.radius[k], s.material.density, Vec3::Zero());
+  if (check.mass[0] == p.mass[k]) return s.material.density;
+  return p.mass[k] / (4.0 / 3.0 * std::numbers::pi * std::pow(p.radius[k], 3));
+}
+
+}  // namespace
 
 void write_lammps_data(const std::string& path, const dem::DemState& s) {
   const std::string temporary = path + ".tmp";
@@ -21,15 +37,14 @@ void write_lammps_data(const std::string& path, const dem::DemState& s) {
   out << 0.0 << ' ' << s.box.lz() << " zlo zhi\n\nAtoms\n\n";
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Vec3& x = p.position[k];
-    const double volume = 4.0 / 3.0 * 3.14159265358979323846 * std::pow(p.radius[k], 3);
-    out << k + 1 << " 1 " << 2 * p.radius[k] << ' ' << p.mass[k] / volume << ' ' << x.x() << ' '
-        << x.y() << ' ' << x.z() << '\n';
+    out << p.id[k] + 1 << " 1 " << 2 * p.radius[k] << ' ' << bead_density(s, k) << ' ' << x.x()
+        << ' ' << x.y() << ' ' << x.z() << '\n';
   }
   out << "\nVelocities\n\n";
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Vec3 &v = p.velocity[k], &w = p.angular_velocity[k];
-    out << k + 1 << ' ' << v.x() << ' ' << v.y() << ' ' << v.z() << ' ' << w.x() << ' ' << w.y()
-        << ' ' << w.z() << '\n';
+    out << p.id[k] + 1 << ' ' << v.x() << ' ' << v.y() << ' ' << v.z() << ' ' << w.x() << ' '
+        << w.y() << ' ' << w.z() << '\n';
   }
   out.close();
   if (!out || std::rename(temporary.c_str(), path.c_str()) != 0)

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "dem/build/random_packing.hpp"
+#include "io/scene_contacts.hpp"
 
 namespace gs::io {
 
@@ -76,6 +77,10 @@ void parse_material(JsonReader& r, Material& m) {
 
 void parse_wall(JsonReader& r, Wall& w, bool top, Real t0) {
   w.y = r.required_number("y");
+  // The velocity of the state: it acts in the set-up evaluation's damping, and a servo wall
+  // takes its first step at it; a prescribed law sets its own from the first step on.
+  w.velocity_y = r.number("velocity_y", 0);
+  w.velocity_x = r.number("velocity_x", 0);
   if (auto motion = r.object("motion")) w.normal_law = parse_motion(*motion, w.y, t0, true);
   if (auto motion = r.object("tangential_motion"))
     w.tangential_law = parse_motion(*motion, w.x, t0, false);
@@ -151,6 +156,7 @@ Scene parse_scene(const Json& document) {
     auto generator = root.object("generator", false);
     parse_generator(*generator, s);
   }
+  parse_bead_references(root, s);
 
   if (root.has("steps") == root.has("end_time"))
     root.fail("steps", root.has("steps") ? "both steps and end_time" : "neither",
@@ -165,6 +171,8 @@ Scene parse_scene(const Json& document) {
     scene.output.every = out->integer("every", 0, 0, std::numeric_limits<std::int64_t>::max());
     scene.output.particles = out->boolean("particles", true);
     scene.output.walls = out->boolean("walls", true);
+    scene.output.contacts = out->boolean("contacts", false);
+    scene.output.bead_forces = out->boolean("bead_forces", false);
     out->finish();
   }
   root.finish();

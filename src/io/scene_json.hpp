@@ -10,10 +10,12 @@
 namespace gs::io {
 
 struct SceneOutput {
-  std::string directory;   ///< CSV files go here; empty: no files
-  std::int64_t every = 0;  ///< write every k steps (0: only the first and last state)
-  bool particles = true;   ///< particles.csv: per-bead state
-  bool walls = true;       ///< walls.csv: wall positions, forces, stresses
+  std::string directory;     ///< CSV files go here; empty: no files
+  std::int64_t every = 0;    ///< write every k steps (0: only the first and last state)
+  bool particles = true;     ///< particles.csv: per-bead state
+  bool walls = true;         ///< walls.csv: wall positions, forces, stresses
+  bool contacts = false;     ///< contacts.csv: per-contact overlap, forces, history, slipping
+  bool bead_forces = false;  ///< bead_forces.csv: per-bead contact force and torque sums
 };
 
 struct Scene {

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "io/scene_contacts.hpp"
 
 namespace gs::io {
 
@@ -27,6 +28,11 @@ Json scene_json(const dem::DemState& s, std::int64_t steps, int threads,
                      {"air_damping", m.air_damping}};
   doc["box"] = {{"lx", s.box.lx()}, {"lz", s.box.lz()}};
   doc["walls"] = {{"bottom", {{"y", s.walls[0].y}}}, {"top", {{"y", s.walls[1].y}}}};
+  for (int side = 0; side < 2; ++side) {
+    Json& wall = doc["walls"][wall_name(side)];
+    if (s.walls[side].velocity_y != 0) wall["velocity_y"] = s.walls[side].velocity_y;
+    if (s.walls[side].velocity_x != 0) wall["velocity_x"] = s.walls[side].velocity_x;
+  }
   doc["dt"] = s.settings.dt;
   doc["skin"] = s.settings.skin;
   doc["overlap_limit"] = s.settings.overlap_limit;
@@ -41,6 +47,7 @@ Json scene_json(const dem::DemState& s, std::int64_t steps, int threads,
                     {"velocity", vec(p.velocity[k])},
                     {"angular_velocity", vec(p.angular_velocity[k])}});
   doc["particles"] = std::move(list);
+  write_bead_references(s, doc);
   return doc;
 }
 

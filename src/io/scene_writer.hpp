@@ -9,7 +9,8 @@
 
 namespace gs::io {
 
-/// Walls are written as fixed at their current positions; contact history is not part of a scene.
+/// Walls are written as fixed at their current positions and velocities; the tangential
+/// histories, external forces and force constraints are written too (scene_contacts.hpp).
 Json scene_json(const dem::DemState& state, std::int64_t steps, int threads,
                 const std::string& description);
 void write_json_file(const std::string& path, const Json& document);

@@ -29,3 +29,5 @@ grainsweep_add_test(NAME validation_numerical_safety LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_numerical_safety.cpp)
 grainsweep_add_test(NAME validation_bead_order LABEL validation
   LIBS validation_support grainsweep_dem SOURCES test_bead_order.cpp)
+grainsweep_add_test(NAME validation_liggghts_state LABEL validation
+  LIBS validation_support grainsweep_io SOURCES test_liggghts_state.cpp)

@@ -1,7 +1,9 @@
 // Constant directional torque (CDT) rolling resistance on a bead resting on the bottom wall under
 // gravity (paper Eq. 7; src/dem/contact/rolling_cdt.hpp). Friction is off, so the only torque is
 // the rolling one and the spin about a horizontal axis must fall at the constant rate
-//     d omega / dt = -mu_r F_n,el (R - delta/2) / I,
+//     d omega / dt = -mu_r F_n,el R / I
+// (the lever of a wall contact is the bead's radius, as in LIGGGHTS 3.8; ARCHITECTURE.md,
+// "Bead-wall rolling lever"),
 // F_n,el = 4/3 Y* sqrt(R) delta^(3/2) with the wall of the bead material (Y* = Y/(2(1-nu^2)),
 // R* = R), which equals m g at the static overlap used here.
 
@@ -36,8 +38,7 @@ RestingBead resting_bead(const Vec3& w0, double rolling_friction) {
   RestingBead out;
   out.overlap = overlap;
   const double f_el = 4.0 / 3.0 * y_eff * std::sqrt(kRadius) * std::pow(overlap, 1.5);
-  out.rate =
-      rolling_friction * f_el * (kRadius - 0.5 * overlap) / sphere_inertia(kRadius, mat.density);
+  out.rate = rolling_friction * f_el * kRadius / sphere_inertia(kRadius, mat.density);
   out.state = sphere_above_floor(mat, {kRadius, mat.density, Vec3::Zero(), w0}, -overlap, kDt);
   out.state.settings.gravity = Vec3(0, -kGravity, 0);
   return out;

@@ -6,9 +6,11 @@
 //   torque on i: -T_r, on j: +T_r                                                 [N m]
 //
 // w = omega_i - omega_j for two beads (omega_i for a bead on a wall). The elastic normal force
-// k_n delta excludes damping. R_lever is R* for two beads and R_i - delta/2 for a wall, as in the
-// reference; the paper prints R_i and a radius-weighted mean of the spins, which the reference
-// does not use. The torque has no elastic part: at rest it chatters (sign flips every step).
+// k_n delta excludes damping. R_lever is R* for two beads and R_i for a wall (R* of a wall
+// contact), as in the reference (LIGGGHTS 3.8 rolling_model_cdt.h; measured against its binary,
+// ARCHITECTURE.md); the paper prints R_i and a radius-weighted mean of the spins, which the
+// reference does not use. The torque has no elastic part: at rest it chatters (sign flips every
+// step).
 
 #include <cmath>
 

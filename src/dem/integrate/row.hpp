@@ -4,6 +4,7 @@
 // entry. The bead pass works on these so that one operation covers x, y and z.
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #ifdef __FMA__
@@ -20,6 +21,8 @@
 namespace gs::dem {
 
 using Row = Real __attribute__((vector_size(4 * sizeof(Real))));
+/// Four 64-bit masks (all ones: keep the entry of a Row, zero: clear it to +0).
+using RowBits = std::int64_t __attribute__((vector_size(4 * sizeof(std::int64_t))));
 /// A position rounded to float, fourth entry 0 (bookkeeping only, never physics).
 using FloatRow = float __attribute__((vector_size(4 * sizeof(float))));
 
@@ -53,6 +56,11 @@ using FloatRow = float __attribute__((vector_size(4 * sizeof(float))));
 /// The first three entries, the fourth +0.
 [[gnu::always_inline]] inline Row xyz(Row r) {
   return Row{r[0], r[1], r[2], 0.0};
+}
+
+/// r with the entries whose mask is zero set to +0.
+[[gnu::always_inline]] inline Row keep(Row r, RowBits mask) {
+  return Row(RowBits(r) & mask);
 }
 
 [[gnu::always_inline]] inline Vec3 vec3(Row r) {

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "dem/neighbor/neighbor_list.hpp"
+#include "dem/state/pair_history.hpp"
 
 namespace gs::dem {
 
@@ -69,42 +70,20 @@ void permute_beads(DemState& s, const std::vector<Index>& order) {
   permute(p.mass, order);
   permute(p.inv_mass, order);
   permute(p.inv_inertia, order);
+  permute(s.loads.external_force, order);
+  permute(s.loads.zeroed_force_axes, order);
   for (int side = 0; side < 2; ++side) {
     permute(s.wall_contacts.tangential_displacement[side], order);
     permute(s.wall_contacts.status[side], order);
   }
 
   // Pairs in the new slots, (i < j) and sorted, so the next list build can carry their history.
-  const PairContacts& old = s.pairs;
-  struct Entry {
-    Index i, j;
-    Vec3 xi;
-    ContactStatus status;
-  };
-  std::vector<Entry> entries;
-  entries.reserve(old.size());
-  for (std::size_t k = 0; k < old.size(); ++k) {
-    Index i = new_slot[old.i[k]], j = new_slot[old.j[k]];
-    Vec3 xi = old.tangential_displacement[k];
-    if (i > j) {
-      std::swap(i, j);
-      xi = -xi;  // the history is that of the first bead relative to the second
-    }
-    entries.push_back({i, j, xi, old.status[k]});
-  }
-  std::sort(entries.begin(), entries.end(),
-            [](const Entry& a, const Entry& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
-  PairContacts pairs;
-  pairs.first_of.assign(n + 1, 0);
-  for (const Entry& e : entries) {
-    pairs.i.push_back(e.i);
-    pairs.j.push_back(e.j);
-    pairs.tangential_displacement.push_back(e.xi);
-    pairs.status.push_back(e.status);
-    ++pairs.first_of[e.i + 1];
-  }
-  for (std::size_t k = 0; k < n; ++k) pairs.first_of[k + 1] += pairs.first_of[k];
-  s.pairs = std::move(pairs);
+  std::vector<PairHistory> entries;
+  entries.reserve(s.pairs.size());
+  for (std::size_t k = 0; k < s.pairs.size(); ++k)
+    entries.push_back({new_slot[s.pairs.i[k]], new_slot[s.pairs.j[k]],
+                       s.pairs.tangential_displacement[k], s.pairs.status[k]});
+  set_pair_history(s, std::move(entries));
   permute(s.position_at_build, order);
   s.list_valid = false;
 }

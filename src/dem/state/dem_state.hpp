@@ -9,6 +9,7 @@
 #include "core/types.hpp"
 #include "dem/box/periodic_box.hpp"
 #include "dem/material.hpp"
+#include "dem/state/bead_loads.hpp"
 #include "dem/state/contacts.hpp"
 #include "dem/state/particles.hpp"
 #include "dem/walls/wall.hpp"
@@ -36,6 +37,7 @@ struct DemState {
   PairContacts pairs;
   WallContacts wall_contacts;
   std::array<Wall, 2> walls;  ///< indexed by WallSide
+  BeadLoads loads;            ///< external forces and force constraints (usually none)
 
   // Neighbour-list bookkeeping.
   std::vector<Vec3> position_at_build;  ///< positions when the list was last built

@@ -262,6 +262,12 @@ void read_neighbor(const h5::Group& root, DemState& s) {
 
 void write_checkpoint(const std::string& path, const DemState& state, const nlohmann::json& extra) {
   check_state_layout(state, path);
+  // Loads come from a scene (scene-format.md), which runs without checkpoints; refusing them here
+  // keeps a resumed run from silently losing them.
+  if (!state.loads.empty())
+    throw InputError(msg(path,
+                         ": a checkpoint does not hold external forces or force "
+                         "constraints, and this state has them"));
   const auto lock = h5::lock_library();
   write_atomically(path, [&](const std::string& file) { write_file(file, state, extra); });
 }

@@ -17,14 +17,17 @@ struct KindInfo {
 // trajectory (the pair kernel's FMA contractions, and Verlet rebuilds decided on the exact
 // displacement), so results cached or checkpointed by the earlier stepper are recomputed rather
 // than continued.
+// Version 3: the set-up evaluation uses the history as given (no v_t dt increment) and leaves a
+// servo wall's velocity to its first step, and the bead-wall rolling torque uses the lever R
+// (ARCHITECTURE.md, "Scenes in and out"): every trajectory differs from its first step.
 constexpr KindInfo kKinds[] = {
-    {StageKind::packing, "packing", 2, true},
-    {StageKind::preparation, "preparation", 2, true},
-    {StageKind::compression, "compression", 2, true},
-    {StageKind::shear, "shear", 2, true},
+    {StageKind::packing, "packing", 3, true},
+    {StageKind::preparation, "preparation", 3, true},
+    {StageKind::compression, "compression", 3, true},
+    {StageKind::shear, "shear", 3, true},
     {StageKind::moduli, "moduli", 1, false},
     {StageKind::moduli_vs_stress, "moduli_vs_stress", 1, false},
-    {StageKind::sweep, "sweep", 2, true},
+    {StageKind::sweep, "sweep", 3, true},
     {StageKind::spectrum, "spectrum", 1, false},
     {StageKind::peaks, "peaks", 1, false},
     {StageKind::mode_tracking, "mode_tracking", 1, false},

@@ -144,6 +144,8 @@ inline std::vector<std::string> differences(const dem::DemState& a, const dem::D
       out.push_back("walls[w].tangential_law");
     for (std::size_t k = before; k < out.size(); ++k) out[k] += side;
   }
+  GS_COMPARE(loads.external_force);
+  GS_COMPARE(loads.zeroed_force_axes);
   GS_COMPARE(position_at_build);
   GS_COMPARE(list_valid);
   GS_COMPARE(rebuild_count);
