@@ -92,44 +92,29 @@ Velocities
 2 0 0 0 0 0 0
 3 0 0 0 0 0 0
 )");
-    write_text(atoms, R"(ITEM: TIMESTEP
-500
-ITEM: NUMBER OF ATOMS
-3
-ITEM: BOX BOUNDS pp ff pp
-0 4e-3
--1e-4 4e-3
-0 4e-3
-ITEM: ATOMS id type radius x y z vx vy vz omegax omegay omegaz
-1 1 3e-4 1e-3 2e-3 1e-3 0.01 0 0 0 0 5
-2 1 3e-4 1.598e-3 2e-3 1e-3 0 0 0 0 0 0
-3 1 3e-4 3e-3 2.99e-4 3e-3 0 0 0 1 0 0
-)");
+    write_text(atoms, dump("ATOMS", 3, "id type radius x y z vx vy vz omegax omegay omegaz",
+                           "1 1 3e-4 1e-3 2e-3 1e-3 0.01 0 0 0 0 5\n"
+                           "2 1 3e-4 1.598e-3 2e-3 1e-3 0 0 0 0 0 0\n"
+                           "3 1 3e-4 3e-3 2.99e-4 3e-3 0 0 0 1 0 0\n"));
     // compute pair/gran/local id force history: id1 id2 periodic, fx fy fz, shear x y z.
-    write_text(pairs, R"(ITEM: TIMESTEP
-500
-ITEM: NUMBER OF ENTRIES
-1
-ITEM: BOX BOUNDS pp ff pp
-0 4e-3
--1e-4 4e-3
-0 4e-3
-ITEM: ENTRIES c_p[1] c_p[2] c_p[3] c_p[4] c_p[5] c_p[6] c_p[7] c_p[8] c_p[9]
-2 1 0 1 0 0 0 -1e-9 2e-9
-)");
+    write_text(pairs, dump("ENTRIES", 1, local_columns("c_p", 9), "2 1 0 1 0 0 0 -1e-9 2e-9\n"));
     // compute wall/gran/local id vel history: v_wall, v_atom, mesh tri atom, shear x y z (the
     // compute's column order is fixed: vel before id).
-    write_text(walls, R"(ITEM: TIMESTEP
-500
-ITEM: NUMBER OF ENTRIES
-1
-ITEM: BOX BOUNDS pp ff pp
-0 4e-3
--1e-4 4e-3
-0 4e-3
-ITEM: ENTRIES c_w[1] c_w[2] c_w[3] c_w[4] c_w[5] c_w[6] c_w[7] c_w[8] c_w[9] c_w[10] c_w[11] c_w[12]
-0.5 -0.25 0 0 0 0 0 1 3 3e-9 0 1e-9
-)");
+    write_text(walls, dump("ENTRIES", 1, local_columns("c_w", 12),
+                           "0.5 -0.25 0 0 0 0 0 1 3 3e-9 0 1e-9\n"));
+  }
+  /// A one-snapshot dump at step 500 (`items`: ATOMS for dump custom, ENTRIES for dump local).
+  static std::string dump(const std::string& items, int rows, const std::string& columns,
+                          const std::string& body) {
+    return "ITEM: TIMESTEP\n500\nITEM: NUMBER OF " + items + "\n" + std::to_string(rows) +
+           "\nITEM: BOX BOUNDS pp ff pp\n0 4e-3\n-1e-4 4e-3\n0 4e-3\nITEM: " + items + " " +
+           columns + "\n" + body;
+  }
+  static std::string local_columns(const std::string& compute, int count) {
+    std::string out;
+    for (int c = 1; c <= count; ++c)
+      out += (c > 1 ? " " : "") + compute + "[" + std::to_string(c) + "]";
+    return out;
   }
   LammpsImport options() const {
     LammpsImport in;
