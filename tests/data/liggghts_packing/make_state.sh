@@ -13,11 +13,9 @@ command -v liggghts > /dev/null || {
   exit 1
 }
 python3 "$here/make_loose.py" "$out"
-cp "$here/in.make_state" "$out/in.make_state.used" 2> /dev/null || true
 (cd "$out" && liggghts -in "$here/in.make_state" -var data loose.data \
   -var compact "${COMPACT:-300000}" -var settle "${SETTLE:-40000}" \
   -var continue "${CONTINUE:-5000}" -var every "${EVERY:-100}" -log liggghts.log > /dev/null)
-rm -f "$out/in.make_state.used"
 # Thermo rows after the line "Step KinEng top[11] ...": the run 0 of the state, then the
 # continuation (its first row repeats the state's step).
 python3 - "$out" << 'PY'
@@ -40,4 +38,5 @@ with open(f"{out}/continuation.txt", "w") as t:
     for r in state[:1] + continuation[1:]:
         t.write(" ".join(r) + "\n")
 PY
+rm -f "$out/loose.data" "$out/bottom.stl" "$out/top.stl"  # remade from make_loose.py
 echo "make_state.sh: wrote the state and continuation.txt to $out"
