@@ -15,17 +15,19 @@ struct KindInfo {
 
 // A stage's version changes whenever its results change for the same parameters, so that results
 // cached or checkpointed by older code are recomputed rather than continued. DEM stages at
-// version 2: the pair kernel's FMA contractions and Verlet rebuilds decided on the exact
-// displacement changed the last bits of every trajectory. Sweep at version 3: the bottom wall
-// holds the drive-period mean stress (PeriodServoLaw) and every step records its confinement.
+// version 3: the set-up evaluation uses the history as given (no v_t dt increment) and leaves a
+// servo wall's velocity to its first step, and the bead-wall rolling torque uses the lever R
+// (ARCHITECTURE.md, "Scenes in and out"): every trajectory differs from its first step. Sweep at
+// version 4: besides, the bottom wall holds the drive-period mean stress (PeriodServoLaw) and
+// every step records its confinement.
 constexpr KindInfo kKinds[] = {
-    {StageKind::packing, "packing", 2, true},
-    {StageKind::preparation, "preparation", 2, true},
-    {StageKind::compression, "compression", 2, true},
-    {StageKind::shear, "shear", 2, true},
+    {StageKind::packing, "packing", 3, true},
+    {StageKind::preparation, "preparation", 3, true},
+    {StageKind::compression, "compression", 3, true},
+    {StageKind::shear, "shear", 3, true},
     {StageKind::moduli, "moduli", 2, false},
     {StageKind::moduli_vs_stress, "moduli_vs_stress", 2, false},
-    {StageKind::sweep, "sweep", 3, true},
+    {StageKind::sweep, "sweep", 4, true},
     {StageKind::spectrum, "spectrum", 2, false},
     {StageKind::peaks, "peaks", 2, false},
     {StageKind::mode_tracking, "mode_tracking", 1, false},
