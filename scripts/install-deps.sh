@@ -2,8 +2,9 @@
 # Installs the Debian 12 packages grainsweep builds and tests against, only those missing.
 # Idempotent: when everything is present it only runs dpkg queries (well under a second).
 set -euo pipefail
+# python3-matplotlib and python3-numpy: `grainsweep report` draws its figures with them.
 packages=(cmake g++ make libtbb-dev libeigen3-dev libhdf5-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev)
+  libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
 if [ "${GRAINSWEEP_WITH_LIGGGHTS:-0}" = 1 ]; then packages+=(liggghts openmpi-bin); fi
 missing=()
 for p in "${packages[@]}"; do

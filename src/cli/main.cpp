@@ -7,19 +7,23 @@
 
 #include "cli/bench_command.hpp"
 #include "cli/protocol_command.hpp"
+#include "cli/report_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/scene_command.hpp"
+#include "cli/version.hpp"
 #include "cli/workflow_commands.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"grainsweep: fast DEM of confined granular packings under acoustic drive"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", [] { return gs::cli::version_text(); });
   gs::cli::add_scene_command(app);
   gs::cli::add_bench_command(app);
   gs::cli::add_protocol_command(app);
   gs::cli::add_run_command(app);
   gs::cli::add_workflow_commands(app);
+  gs::cli::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,17 @@ file(READ ${GS_DEMO_WORKFLOW} GS_DEMO_WORKFLOW_JSON)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_DEMO_WORKFLOW})
 configure_file(embedded_demo.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pipeline/embedded_demo.hpp @ONLY)
 
+# The report's plotting script, embedded so that `grainsweep report` works from any build.
+set(GS_PLOT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py)
+file(READ ${GS_PLOT_SCRIPT} GS_PLOT_SCRIPT_TEXT)
+string(FIND "${GS_PLOT_SCRIPT_TEXT}" ")gspy\"" GS_PLOT_SCRIPT_DELIMITER)
+if(NOT GS_PLOT_SCRIPT_DELIMITER EQUAL -1)
+  message(FATAL_ERROR "${GS_PLOT_SCRIPT} contains the raw-string delimiter )gspy\"")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_PLOT_SCRIPT})
+configure_file(embedded_plot_script.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/pipeline/embedded_plot_script.hpp @ONLY)
+
 add_library(grainsweep_pipeline STATIC
   hash/sha256.cpp
   hash/canonical_json.cpp
@@ -23,6 +34,7 @@ add_library(grainsweep_pipeline STATIC
   store/artifact.cpp
   store/cache_lock.cpp
   store/cache_store.cpp
+  provenance.cpp
   stages/state_files.cpp
   stages/sweep_records.cpp
   stages/dem_stages.cpp
@@ -34,8 +46,12 @@ add_library(grainsweep_pipeline STATIC
   report/status.cpp
   report/export.cpp
   report/gc.cpp
+  report/long_table.cpp
+  report/python_runner.cpp
+  report/report.cpp
   campaign_run.cpp
 )
 target_include_directories(grainsweep_pipeline PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(grainsweep_pipeline PUBLIC
-  grainsweep_protocols grainsweep_analysis grainsweep_io TBB::tbb nlohmann_json::nlohmann_json)
+  grainsweep_protocols grainsweep_analysis grainsweep_io grainsweep_build_info TBB::tbb
+  nlohmann_json::nlohmann_json)

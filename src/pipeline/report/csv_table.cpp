@@ -16,7 +16,9 @@ void CsvTable::add(std::vector<std::string> row) {
 }
 
 std::string CsvTable::cell(double value) {
-  return std::isfinite(value) ? canonical_double(value) : std::string();
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return canonical_double(value);
 }
 
 std::string CsvTable::cell(const std::string& text) {

@@ -1,6 +1,8 @@
 #pragma once
 // CSV files whose numbers read back exactly: doubles in their shortest round-trip form (the
-// canonical_double of the cache keys), NaN as an empty field. Written atomically.
+// canonical_double of the cache keys), a missing value as "nan" (and infinities as "inf",
+// "-inf"), which pandas, numpy and Python's float() read as such, so that no cell is blank.
+// Written atomically.
 
 #include <string>
 #include <vector>

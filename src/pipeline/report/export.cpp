@@ -1,16 +1,21 @@
 #include "pipeline/report/export.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include "core/error.hpp"
 #include "io/hdf5/atomic_write.hpp"
 #include "io/hdf5/checkpoint.hpp"
 #include "io/hdf5/snapshot.hpp"
 #include "pipeline/hash/sha256.hpp"
+#include "pipeline/provenance.hpp"
 #include "pipeline/report/csv_table.hpp"
+#include "pipeline/report/long_table.hpp"
 #include "pipeline/stages/state_files.hpp"
 
 namespace gs::pipeline {
@@ -20,14 +25,78 @@ using Json = nlohmann::json;
 
 namespace {
 
+using Row = LongTable::Row;
+
 std::string c(double x) {
   return CsvTable::cell(x);
 }
 std::string c(const std::string& s) {
   return CsvTable::cell(s);
 }
-double num(const Json& j) {
-  return j.is_number() ? j.get<double>() : std::nan("");
+
+/// A JSON value as one cell: numbers exactly, booleans as 1/0, text quoted where needed.
+std::string json_cell(const Json& j) {
+  if (j.is_boolean()) return j.get<bool>() ? "1" : "0";
+  if (j.is_number()) return c(j.get<double>());
+  if (j.is_string()) return c(j.get<std::string>());
+  return c(j.dump());
+}
+
+/// The coordinates the node has, in a fixed order: sweep, seed, stress_Pa, amplitude_m,
+/// friction (a node of one sample has no sweep, amplitude or friction; a mode-tracking node no
+/// amplitude; a collapse node no stress or amplitude).
+Row coordinates(const NodeCoordinates& at) {
+  Row row;
+  if (!at.sweep.empty()) row.emplace_back("sweep", c(at.sweep));
+  row.emplace_back("seed", std::to_string(at.seed));
+  if (std::isfinite(at.stress)) row.emplace_back("stress_Pa", c(at.stress));
+  if (std::isfinite(at.amplitude)) row.emplace_back("amplitude_m", c(at.amplitude));
+  if (std::isfinite(at.friction)) row.emplace_back("friction", c(at.friction));
+  return row;
+}
+
+Row with(Row row, std::string name, std::string cell) {
+  row.emplace_back(std::move(name), std::move(cell));
+  return row;
+}
+
+/// The workflow's settings that figure captions name: samples, preparation, sweep plans.
+Json campaign_description(const Workflow& w) {
+  const protocols::PackingParams& p = w.samples.packing;
+  Json sweeps = Json::array();
+  for (const SweepSpec& s : w.sweeps)
+    sweeps.push_back({{"name", s.name},
+                      {"stresses_Pa", s.stresses},
+                      {"amplitudes_m", s.amplitudes},
+                      {"friction", s.friction},
+                      {"frequencies", s.omegas.size()},
+                      {"omega_from_rad_s", s.omegas.empty() ? 0.0 : s.omegas.front()},
+                      {"omega_to_rad_s", s.omegas.empty() ? 0.0 : s.omegas.back()},
+                      {"periods", s.step.periods},
+                      {"averaging_periods", s.step.averaging_periods},
+                      {"samples_per_period", s.step.samples_per_period}});
+  return {
+      {"name", w.name},
+      {"description", w.description},
+      {"samples",
+       {{"seeds", w.samples.seeds},
+        {"beads", p.count},
+        {"box_m", {{"lx", p.lx}, {"lz", p.lz}, {"height", p.height}}},
+        {"stresses_Pa", w.samples.stresses},
+        {"friction", p.material.friction}}},
+      {"preparation_s",
+       {{"compaction", w.preparation.compaction.duration},
+        {"perturbation", w.preparation.perturbation.duration},
+        {"relaxation", w.preparation.relaxation.duration}}},
+      {"cycles", w.cycles.enabled},
+      {"sweeps", sweeps},
+      {"analysis",
+       {{"softening_axis", w.analysis.softening_axis == StrainAxisChoice::local_strain
+                               ? "local_strain"
+                               : "drive_strain"},
+        {"hertz_axis",
+         w.analysis.hertz_axis == StrainAxisChoice::local_strain ? "local_strain" : "drive_strain"},
+        {"hertz_mode", w.analysis.hertz_mode}}}};
 }
 
 /// "spectrum/main/s1/100kPa/A=1e-07/mu=0.22" -> "main_s1_100kPa_A=1e-07_mu=0.22".
@@ -86,52 +155,51 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
   ExportReport report;
   fs::create_directories(dir);
   std::vector<char> have(campaign.nodes.size(), 0);
+  std::set<std::string> computed_by;  // distinct provenance records of the entries, as JSON
   for (std::size_t k = 0; k < campaign.nodes.size(); ++k) {
     have[k] = store.exists() && store.lookup(campaign.nodes[k].key, campaign.nodes[k].label);
-    if (!have[k]) report.missing.push_back(campaign.nodes[k].label);
+    if (!have[k]) {
+      report.missing.push_back(campaign.nodes[k].label);
+      continue;
+    }
+    const Json m = store.manifest(campaign.nodes[k].key);
+    computed_by.insert(m.contains("provenance") ? m.at("provenance").dump()
+                                                : Json({{"recorded", false}}).dump());
   }
-  CsvTable samples({"seed", "stress_Pa", "height_m", "packing_fraction", "coordination",
-                    "coordination_without_rattlers", "rattlers", "small_beads", "large_beads",
-                    "mass_kg", "stress_bottom_Pa", "stress_top_Pa"});
-  CsvTable moduli({"seed", "stress_Pa", "bulk_modulus_Pa", "shear_modulus_Pa", "young_Pa",
-                   "poisson", "compression_slope_Pa", "shear_slope_Pa", "compression_r2",
-                   "shear_r2", "note"});
-  CsvTable peaks({"sweep", "seed", "stress_Pa", "amplitude_m", "friction", "drive_strain", "peak",
-                  "omega_rad_s", "height", "omega_uncertainty_rad_s", "prominence",
-                  "half_power_width_rad_s", "q_factor", "refined"});
-  CsvTable modes({"sweep", "seed", "stress_Pa", "friction", "mode_id", "step", "amplitude_m",
-                  "drive_strain", "omega_rad_s", "peak_height", "fate", "merged_into"});
-  CsvTable softening({"sweep", "seed", "stress_Pa", "friction", "mode_id", "onset_strain",
-                      "plateau_omega_rad_s", "threshold_omega_rad_s"});
-  CsvTable collapse({"sweep", "seed", "friction", "mode", "axis", "spread_scaled",
-                     "spread_unscaled", "quality", "overlap_points_scaled",
-                     "overlap_points_unscaled", "note"});
-  CsvTable collapse_points(
-      {"sweep", "seed", "friction", "stress_Pa", "scaled_strain", "scaled_omega_rad_s"});
-  CsvTable layer({"sweep", "seed", "stress_Pa", "friction", "amplitude_m", "drive_strain",
-                  "omega_rad_s", "local_strain", "coordination", "slipping_ratio", "v_local_m_s",
-                  "v_drive_m_s", "velocity_ratio"});
+  const std::vector<std::string> sample = {"seed", "stress_Pa"},
+                                 step = {"sweep", "seed", "stress_Pa", "amplitude_m", "friction"},
+                                 group = {"sweep", "seed", "stress_Pa", "friction"},
+                                 branch = {"sweep", "seed", "friction", "mode", "axis"};
+  auto plus = [](std::vector<std::string> a, std::initializer_list<std::string> b) {
+    a.insert(a.end(), b);
+    return a;
+  };
+  LongTable samples(sample), moduli(plus(sample, {"note"})),
+      power_laws({"seed", "quantity", "note"}), cycles(plus(sample, {"test"})), steps(step),
+      peaks(plus(step, {"drive_strain", "peak"})), modes(plus(group, {"amplitude_m"})),
+      softening(group), collapse(plus(branch, {"note"})), collapse_points(branch),
+      layer(plus(group, {"mode"}));
+  std::map<std::string, LongTable> spectra;            // file stem -> the sweep's rows of steps
+  std::map<std::string, LongTable> other_tables;       // "<kind>_<table>.csv" of further node kinds
+  std::map<std::size_t, io::ColumnTable> sweep_steps;  // sweep node -> its per-step scalars
   Json summary = {
       {"workflow", workflow.name}, {"nodes", campaign.nodes.size()}, {"missing", report.missing}};
-  Json sweeps = Json::object(), power_laws = Json::object(), collapses = Json::object();
-  fs::create_directories(dir + "/spectra");
+  Json sweeps = Json::object(), power_law_summary = Json::object(), collapses = Json::object();
 
   for (std::size_t k = 0; k < campaign.nodes.size(); ++k) {
     if (!have[k]) continue;
     const NodeSpec& n = campaign.nodes[k];
-    const NodeCoordinates& at = n.at;
-    const std::string seed = std::to_string(at.seed);
+    const Row at = coordinates(n.at);
     switch (n.kind) {
+      case StageKind::packing:
+        break;
       case StageKind::preparation: {
         const Artifact a = load_entry_artifact(store, n.key);
-        const Json& s = a.summary.at("sample");
-        samples.add(
-            {seed, c(at.stress), c(num(s.value("height", Json()))),
-             c(num(s.value("packing_fraction", Json()))), c(num(s.value("coordination", Json()))),
-             c(num(s.value("coordination_without_rattlers", Json()))),
-             c(num(s.value("rattlers", Json()))), c(num(s.value("small_beads", Json()))),
-             c(num(s.value("large_beads", Json()))), c(num(s.value("mass", Json()))),
-             c(num(s.value("stress_bottom", Json()))), c(num(s.value("stress_top", Json())))});
+        // Every field of the sample record, under the record's own key (its unit included).
+        Row row = at;
+        for (const auto& [name, value] : a.summary.at("sample").items())
+          row.emplace_back(name, json_cell(value));
+        samples.add(row);
         const std::string snap = dir + "/snapshots/" + file_stem(n.label);
         fs::create_directories(snap);
         for (const char* f : {"snapshot.h5", "snapshot.xdmf"})
@@ -140,23 +208,34 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         report.files.push_back("snapshots/" + file_stem(n.label) + "/snapshot.xdmf");
         break;
       }
+      case StageKind::compression:
+      case StageKind::shear: {
+        const Artifact a = load_entry_artifact(store, n.key);
+        append_table_rows(cycles, with(at, "test", to_string(n.kind)), "cycle", a.table("cycle"),
+                          {}, "cycle_");
+        break;
+      }
       case StageKind::moduli: {
         const Artifact a = load_entry_artifact(store, n.key);
         if (!a.summary.value("available", false)) {
-          moduli.add({seed, c(at.stress), "", "", "", "", "", "", "", "",
-                      c(a.summary.value("reason", ""))});
+          moduli.add(with(at, "note", c(a.summary.value("reason", ""))));
           break;
         }
-        const io::ColumnTable& t = a.table("moduli");
-        auto v = [&](const char* name) { return c(column(t, name).at(0)); };
-        moduli.add({seed, c(at.stress), v("bulk"), v("shear_modulus"), v("young"), v("poisson"),
-                    v("compression_slope"), v("shear_slope"), v("compression_r_squared"),
-                    v("shear_r_squared"), ""});
+        append_table_rows(moduli, with(at, "note", "ok"), "moduli", a.table("moduli"));
         break;
       }
       case StageKind::moduli_vs_stress: {
         const Artifact a = load_entry_artifact(store, n.key);
-        power_laws["seed " + seed] = a.summary.value("power_law", Json());
+        const Json fits = a.summary.value("power_law", Json::object());
+        power_law_summary["seed " + std::to_string(n.at.seed)] = fits;
+        for (const auto& [quantity, fit] : fits.items()) {
+          const Row row = with(at, "quantity", c(quantity));
+          if (a.has_table("power_law_" + quantity))
+            append_table_rows(power_laws, with(row, "note", "ok"), "power_law",
+                              a.table("power_law_" + quantity));
+          else
+            power_laws.add(with(row, "note", c(fit.value("reason", ""))));
+        }
         break;
       }
       case StageKind::sweep: {
@@ -165,6 +244,7 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         digest_tables(a, h);
         sweeps[n.label] = {{"series_sha256", to_hex(h.digest())},
                            {"final_state_sha256", state_digest(load_entry_state(store, n.key))}};
+        sweep_steps[k] = a.table("steps");
         if (workflow.outputs.snapshot_sweep_end) {
           const std::string snap = dir + "/snapshots/" + file_stem(n.label);
           fs::create_directories(snap);
@@ -174,32 +254,38 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         break;
       }
       case StageKind::spectrum: {
+        // One row per AC step: the spectrum's measured values, then the step's own record
+        // (mean height, layer mass, ... and whatever else the sweep stores per step).
         const Artifact a = load_entry_artifact(store, n.key);
         const io::ColumnTable& t = a.table("spectrum");
-        CsvTable out({"omega_rad_s", "local_strain", "phase_rad", "drive_strain", "transfer",
-                      "coordination", "slipping_ratio", "layer_kinetic_energy_J"});
+        const auto sweep = sweep_steps.find(n.inputs.at(0));
+        LongTable& per_sweep = spectra.try_emplace(file_stem(n.label), step).first->second;
         const auto& omega = column(t, "omega");
-        for (std::size_t r = 0; r < omega.size(); ++r)
-          out.add({c(omega[r]), c(column(t, "local_strain")[r]), c(column(t, "phase")[r]),
-                   c(column(t, "drive_strain")[r]), c(column(t, "transfer")[r]),
-                   c(column(t, "coordination")[r]), c(column(t, "slipping_ratio")[r]),
-                   c(column(t, "kinetic_energy")[r])});
-        const std::string file = "spectra/" + file_stem(n.label) + ".csv";
-        out.write(dir + "/" + file);
-        report.files.push_back(file);
+        for (std::size_t r = 0; r < omega.size(); ++r) {
+          Row row = at;
+          append_cells(row, "spectrum", t, r);
+          if (sweep != sweep_steps.end()) {
+            const auto& step_omega = column(sweep->second, "omega");
+            const auto s = std::find(step_omega.begin(), step_omega.end(), omega[r]);
+            if (s != step_omega.end())
+              append_cells(row, "sweep_steps", sweep->second, std::size_t(s - step_omega.begin()),
+                           {"amplitude", "first_row", "rows"});
+          }
+          steps.add(row);
+          per_sweep.add(row);
+        }
         break;
       }
       case StageKind::peaks: {
         const Artifact a = load_entry_artifact(store, n.key);
         if (!a.has_table("peaks")) break;
         const io::ColumnTable& t = a.table("peaks");
-        const auto& omega = column(t, "omega");
-        for (std::size_t r = 0; r < omega.size(); ++r)
-          peaks.add({c(at.sweep), seed, c(at.stress), c(at.amplitude), c(at.friction),
-                     c(num(a.summary.value("drive_strain", Json()))), std::to_string(r),
-                     c(omega[r]), c(column(t, "height")[r]), c(column(t, "omega_uncertainty")[r]),
-                     c(column(t, "prominence")[r]), c(column(t, "half_power_width")[r]),
-                     c(column(t, "q_factor")[r]), c(column(t, "refined")[r])});
+        const Row row = with(at, "drive_strain", json_cell(a.summary.at("drive_strain")));
+        for (std::size_t r = 0; r < column(t, "omega").size(); ++r) {
+          Row p = with(row, "peak", std::to_string(r));
+          append_cells(p, "peaks", t, r);
+          peaks.add(p);
+        }
         break;
       }
       case StageKind::mode_tracking: {
@@ -207,77 +293,76 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         if (!a.has_table("modes")) break;
         const io::ColumnTable& t = a.table("modes");
         const auto amplitudes = a.summary.at("amplitudes").get<std::vector<double>>();
-        const auto& id = column(t, "mode_id");
-        for (std::size_t r = 0; r < id.size(); ++r) {
-          const auto step = std::size_t(column(t, "step")[r]);
-          modes.add({c(at.sweep), seed, c(at.stress), c(at.friction), c(id[r]), c(double(step)),
-                     c(step < amplitudes.size() ? amplitudes[step] : std::nan("")),
-                     c(column(t, "drive_strain")[r]), c(column(t, "omega")[r]),
-                     c(column(t, "peak_height")[r]), c(column(t, "fate")[r]),
-                     c(column(t, "merged_into")[r])});
+        const auto& step = column(t, "step");
+        for (std::size_t r = 0; r < step.size(); ++r) {
+          const auto s = std::size_t(step[r]);
+          Row row =
+              with(at, "amplitude_m", c(s < amplitudes.size() ? amplitudes[s] : std::nan("")));
+          append_cells(row, "modes", t, r);
+          modes.add(row);
         }
-        const io::ColumnTable& s = a.table("softening");
-        for (std::size_t r = 0; r < column(s, "mode_id").size(); ++r)
-          softening.add({c(at.sweep), seed, c(at.stress), c(at.friction),
-                         c(column(s, "mode_id")[r]), c(column(s, "onset")[r]),
-                         c(column(s, "plateau_omega")[r]), c(column(s, "threshold_omega")[r])});
+        append_table_rows(softening, at, "softening", a.table("softening"));
         break;
       }
       case StageKind::hertz_collapse: {
         const Artifact a = load_entry_artifact(store, n.key);
-        const std::string mode = std::to_string(a.summary.value("mode", 0));
-        const std::string axis = a.summary.value("axis", "");
+        const Row row = with(with(at, "mode", json_cell(a.summary.value("mode", Json(0)))), "axis",
+                             c(a.summary.value("axis", "")));
         if (!a.summary.value("available", false)) {
-          collapse.add({c(at.sweep), seed, c(at.friction), mode, axis, "", "", "", "", "",
-                        c(a.summary.value("reason", ""))});
+          collapse.add(with(row, "note", c(a.summary.value("reason", ""))));
           collapses[n.label] = {{"available", false}, {"reason", a.summary.value("reason", "")}};
           break;
         }
         const io::ColumnTable& t = a.table("collapse");
-        auto v = [&](const char* name) { return c(column(t, name).at(0)); };
-        collapse.add({c(at.sweep), seed, c(at.friction), mode, axis, v("spread_scaled"),
-                      v("spread_unscaled"), v("quality"), v("overlap_points_scaled"),
-                      v("overlap_points_unscaled"), ""});
+        append_table_rows(collapse, with(row, "note", "ok"), "collapse", t);
         collapses[n.label] = {{"available", true},
                               {"spread_scaled", column(t, "spread_scaled").at(0)},
-                              {"quality", num(Json(column(t, "quality").at(0)))}};
-        const io::ColumnTable& p = a.table("scaled");
-        for (std::size_t r = 0; r < column(p, "stress").size(); ++r)
-          collapse_points.add({c(at.sweep), seed, c(at.friction), c(column(p, "stress")[r]),
-                               c(column(p, "scaled_strain")[r]), c(column(p, "scaled_omega")[r])});
+                              {"quality", column(t, "quality").at(0)}};
+        append_table_rows(collapse_points, row, "scaled", a.table("scaled"));
         break;
       }
       case StageKind::layer_stats: {
         const Artifact a = load_entry_artifact(store, n.key);
         if (!a.has_table("layer")) break;
-        const io::ColumnTable& t = a.table("layer");
-        for (std::size_t r = 0; r < column(t, "amplitude").size(); ++r) {
-          std::vector<std::string> row = {c(at.sweep), seed, c(at.stress), c(at.friction)};
-          for (const char* name :
-               {"amplitude", "drive_strain", "omega", "local_strain", "coordination",
-                "slipping_ratio", "v_local", "v_drive", "velocity_ratio"})
-            row.push_back(c(column(t, name)[r]));
-          layer.add(std::move(row));
-        }
+        append_table_rows(layer, with(at, "mode", json_cell(a.summary.value("mode", Json(0)))),
+                          "layer", a.table("layer"));
         break;
       }
-      default:
+      default: {
+        // A node kind without a table of its own above: each of its tables, as stored.
+        const Artifact a = load_entry_artifact(store, n.key);
+        for (const auto& [name, t] : a.tables)
+          append_table_rows(other_tables[std::string(to_string(n.kind)) + "_" + name + ".csv"], at,
+                            name, t);
         break;
+      }
     }
   }
-  const std::pair<const char*, CsvTable*> tables[] = {{"samples.csv", &samples},
-                                                      {"moduli_vs_stress.csv", &moduli},
-                                                      {"peaks.csv", &peaks},
-                                                      {"modes.csv", &modes},
-                                                      {"softening.csv", &softening},
-                                                      {"collapse.csv", &collapse},
-                                                      {"collapse_points.csv", &collapse_points},
-                                                      {"layer_stats.csv", &layer}};
+  const std::pair<const char*, LongTable*> tables[] = {
+      {"samples.csv", &samples},       {"moduli_vs_stress.csv", &moduli},
+      {"power_laws.csv", &power_laws}, {"cycles.csv", &cycles},
+      {"steps.csv", &steps},           {"peaks.csv", &peaks},
+      {"modes.csv", &modes},           {"softening.csv", &softening},
+      {"collapse.csv", &collapse},     {"collapse_points.csv", &collapse_points},
+      {"layer_stats.csv", &layer}};
   for (const auto& [name, table] : tables) {
     table->write(dir + "/" + name);
     report.files.push_back(name);
   }
-  summary["power_laws"] = power_laws;
+  for (const auto& [name, table] : other_tables) {
+    table.write(dir + "/" + name);
+    report.files.push_back(name);
+  }
+  fs::create_directories(dir + "/spectra");
+  for (const auto& [stem, table] : spectra) {
+    table.write(dir + "/spectra/" + stem + ".csv");
+    report.files.push_back("spectra/" + stem + ".csv");
+  }
+  Json computed = Json::array();
+  for (const std::string& p : computed_by) computed.push_back(Json::parse(p));
+  summary["provenance"] = {{"exported_by", provenance()}, {"computed_by", computed}};
+  summary["campaign"] = campaign_description(workflow);
+  summary["power_laws"] = power_law_summary;
   summary["collapse"] = collapses;
   summary["sweeps"] = sweeps;
   io::write_atomically(dir + "/summary.json", [&](const std::string& temporary) {

@@ -13,6 +13,7 @@
 #include "io/hdf5/atomic_write.hpp"
 #include "pipeline/hash/canonical_json.hpp"
 #include "pipeline/hash/sha256.hpp"
+#include "pipeline/provenance.hpp"
 
 namespace gs::pipeline {
 
@@ -141,6 +142,7 @@ void CacheStore::commit(const std::string& staging, const std::string& key, Json
     files[name] = {{"bytes", fs::file_size(e.path())},
                    {"sha256", sha256_file_hex(e.path().string())}};
   }
+  info["provenance"] = provenance();
   info["format"] = "grainsweep-cache-entry";
   info["format_version"] = 1;
   info["key"] = key;

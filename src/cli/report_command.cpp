@@ -1,0 +1,78 @@
+#include "cli/report_command.hpp"
+
+#ifdef GS_WITH_PIPELINE
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "pipeline/report/report.hpp"
+#include "pipeline/store/cache_lock.hpp"
+#include "pipeline/workflow/workflow_source.hpp"
+
+namespace gs::cli {
+
+namespace {
+
+struct ReportCli {
+  std::string workflow;
+  std::string cache = "grainsweep-cache";
+  std::string to;
+  std::string python;
+  bool wait = false;
+};
+
+int report(const ReportCli& o) {
+  const pipeline::LoadedWorkflow w = pipeline::load_campaign(o.workflow);
+  pipeline::CacheStore store(o.cache);
+  std::unique_ptr<pipeline::CacheLock> lock;
+  if (store.exists())
+    lock = std::make_unique<pipeline::CacheLock>(o.cache, pipeline::CacheLock::Mode::shared, o.wait,
+                                                 "report");
+  const pipeline::ReportResult r =
+      pipeline::write_report(w.workflow, w.campaign, store, o.to, {o.python});
+  std::printf("report: %s/report.md, %zu figures drawn, %zu not drawn (drawn by %s)\n",
+              o.to.c_str(), r.drawn.size(), r.not_drawn.size(), r.python.c_str());
+  const std::size_t missing = r.exported.missing.size();
+  if (missing) {
+    std::printf(
+        "%zu of %zu nodes are not in the cache yet (run the workflow first); the figures "
+        "show what is there\n",
+        missing, w.campaign.nodes.size());
+    return 4;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+  auto opt = std::make_shared<ReportCli>();
+  CLI::App* r = app.add_subcommand(
+      "report",
+      "Draw the paper's figures (PNG, SVG, CSV) and report.md from the cache (docs/report.md)");
+  r->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)");
+  r->add_option("--to", opt->to, "Target directory")->required();
+  r->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
+  r->add_option("--python", opt->python,
+                "Python interpreter with matplotlib (default: GRAINSWEEP_PYTHON, else the first "
+                "of /usr/bin/python3, python3, python that imports it)");
+  r->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
+  r->callback([opt] {
+    const int code = report(*opt);
+    std::fflush(stdout);
+    if (code != 0) std::exit(code);
+  });
+}
+
+}  // namespace gs::cli
+
+#else
+
+namespace gs::cli {
+
+void add_report_command(CLI::App&) {}
+
+}  // namespace gs::cli
+
+#endif
