@@ -87,6 +87,11 @@ def load_tables(data_dir):
     return tables
 
 
+def present(table, columns):
+    """The columns of `columns` that `table` has, in that order."""
+    return [c for c in columns if c in table.header]
+
+
 def num(row, column):
     return float(row[column])
 
@@ -286,20 +291,36 @@ def fig2(ctx, plt, colors, cm):
         raise Unsupported("no sample has both moduli: " + "; ".join(sorted(notes)))
     table = ctx.tables["moduli_vs_stress.csv"]
     # Every modulus the export carries: K and G, and any further reading of them.
-    series = [c for c in table.header if (c.startswith("bulk") or c.startswith("shear_modulus")) and c.endswith("_Pa")]
-    points = Sidecar("fig2_moduli_points.csv", "moduli_vs_stress.csv", ["seed", "stress_Pa"] + series, rows)
+    series = [
+        c
+        for c in table.header
+        if (c.startswith("bulk") or c.startswith("shear_modulus")) and c.endswith("_Pa")
+    ]
+    points = Sidecar(
+        "fig2_moduli_points.csv", "moduli_vs_stress.csv", ["seed", "stress_Pa"] + series, rows
+    )
     sidecars, notes = [points], []
     fits = [
         r
         for r in ctx.rows("power_laws.csv")
         if r.get("note") == "ok" and r.get("quantity", "") + "_Pa" in series
     ]
-    fit_columns = ["seed", "quantity", "exponent", "exponent_low", "exponent_high", "confidence", "prefactor"]
+    fit_columns = [
+        "seed",
+        "quantity",
+        "exponent",
+        "exponent_low",
+        "exponent_high",
+        "confidence",
+        "prefactor",
+    ]
     if fits and not ctx.tables["power_laws.csv"].missing(fit_columns):
         sidecars.append(Sidecar("fig2_moduli_fits.csv", "power_laws.csv", fit_columns, fits))
     else:
         reasons = {r.get("note", "") for r in ctx.rows("power_laws.csv")} - {"ok"}
-        notes.append("no power-law fit: " + ("; ".join(sorted(reasons)) or "power_laws.csv has none"))
+        notes.append(
+            "no power-law fit: " + ("; ".join(sorted(reasons)) or "power_laws.csv has none")
+        )
     cycle_columns = ["seed", "stress_Pa", "test", "cycle_strain", "cycle_stress_Pa"]
     cycle_rows = ctx.rows("cycles.csv")
     if cycle_rows and not ctx.tables["cycles.csv"].missing(cycle_columns):
@@ -314,8 +335,12 @@ def fig2(ctx, plt, colors, cm):
     def draw():
         has_cycles = any(s.name == "fig2_cycles.csv" for s in sidecars)
         fig, axes = plt.subplots(
-            1, 3 if has_cycles else 1, figsize=(12 if has_cycles else 5, 4), squeeze=False,
-            gridspec_kw={"width_ratios": [1.6, 1, 1] if has_cycles else [1]})
+            1,
+            3 if has_cycles else 1,
+            figsize=(12 if has_cycles else 5, 4),
+            squeeze=False,
+            gridspec_kw={"width_ratios": [1.6, 1, 1] if has_cycles else [1]},
+        )
         ax = axes[0][0]
         markers = "osD^v<>"
         for i, col in enumerate(series):
@@ -323,7 +348,11 @@ def fig2(ctx, plt, colors, cm):
             ys = [num(r, col) for r in points.rows if finite(r, col)]
             label = "K" if col == "bulk_Pa" else "G" if col == "shear_modulus_Pa" else col
             line = ax.plot(xs, ys, markers[i % len(markers)], label=label)[0]
-            for f in sidecars[1].rows if len(sidecars) > 1 and sidecars[1].name.endswith("fits.csv") else []:
+            for f in (
+                sidecars[1].rows
+                if len(sidecars) > 1 and sidecars[1].name.endswith("fits.csv")
+                else []
+            ):
                 if f["quantity"] + "_Pa" != col or not xs:
                     continue
                 a, c = num(f, "exponent"), num(f, "prefactor")
@@ -336,7 +365,14 @@ def fig2(ctx, plt, colors, cm):
                     color=line.get_color(),
                     lw=0.8,
                     label="%s fit (seed %s): exponent %s [%s, %s] (%s%%)"
-                    % (label, f["seed"], fmt(a), fmt(num(f, "exponent_low")), fmt(num(f, "exponent_high")), fmt(100 * num(f, "confidence"))),
+                    % (
+                        label,
+                        f["seed"],
+                        fmt(a),
+                        fmt(num(f, "exponent_low")),
+                        fmt(num(f, "exponent_high")),
+                        fmt(100 * num(f, "confidence")),
+                    ),
                 )
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -349,10 +385,20 @@ def fig2(ctx, plt, colors, cm):
             for j, test in enumerate(("compression", "shear")):
                 a2 = axes[0][1 + j]
                 rs = [r for r in cyc.rows if r["test"] == test]
-                a2.plot([num(r, "cycle_strain") for r in rs], [num(r, "cycle_stress_Pa") for r in rs], "-", lw=0.8)
+                a2.plot(
+                    [num(r, "cycle_strain") for r in rs],
+                    [num(r, "cycle_stress_Pa") for r in rs],
+                    "-",
+                    lw=0.8,
+                )
                 a2.set_xlabel("strain " + ("eps_yy" if test == "compression" else "eps_yx"))
-                a2.set_ylabel("stress " + ("sigma_yy" if test == "compression" else "sigma_yx") + " [Pa]")
-                a2.set_title("(%s) %s cycle at %s" % ("bc"[j], test, kpa(num(rs[0], "stress_Pa")) if rs else ""))
+                a2.set_ylabel(
+                    "stress " + ("sigma_yy" if test == "compression" else "sigma_yx") + " [Pa]"
+                )
+                a2.set_title(
+                    "(%s) %s cycle at %s"
+                    % ("bc"[j], test, kpa(num(rs[0], "stress_Pa")) if rs else "")
+                )
         return fig
 
     caption = (
@@ -380,13 +426,13 @@ def fig3(ctx, plt, colors, cm):
     notes = []
     if len(panels) == 1:
         notes.append("the campaign sweeps one stress only: one panel")
-    harmonics = [c for c in ("local_strain_2w", "local_strain_3w") if c in ctx.tables[STEPS].header]
+    harmonics = present(ctx.tables[STEPS], ("local_strain_2w", "local_strain_3w"))
     if not harmonics:
         notes.append(
             "harmonics not marked: steps.csv has no local_strain_2w / local_strain_3w "
             "(the 2w and 3w amplitudes of eps_local)"
         )
-    flags = [c for c in FLAG_COLUMNS if c in ctx.tables[STEPS].header]
+    flags = present(ctx.tables[STEPS], FLAG_COLUMNS)
     columns = STEP_KEYS + ["drive_strain", "local_strain"] + harmonics + flags
     chosen = [r for r in rows if num(r, "stress_Pa") in panels]
     side = Sidecar("fig3_sweeps.csv", STEPS, columns, chosen)
@@ -397,22 +443,46 @@ def fig3(ctx, plt, colors, cm):
     def draw():
         fig, axes = plt.subplots(1, len(panels), figsize=(4.6 * len(panels), 3.4), squeeze=False)
         strains = [num(r, "drive_strain") for r in side.rows]
-        norm = colors.LogNorm(vmin=min(strains), vmax=max(strains) * (1.0001 if max(strains) > min(strains) else 10))
+        norm = colors.LogNorm(
+            vmin=min(strains), vmax=max(strains) * (1.0001 if max(strains) > min(strains) else 10)
+        )
         for ax, sigma in zip(axes[0], panels):
             for amp in distinct(select(side.rows, stress_Pa=sigma), "amplitude_m"):
-                rs = sorted(select(side.rows, stress_Pa=sigma, amplitude_m=amp), key=lambda r: num(r, "omega_rad_s"))
+                rs = sorted(
+                    select(side.rows, stress_Pa=sigma, amplitude_m=amp),
+                    key=lambda r: num(r, "omega_rad_s"),
+                )
                 colour = cm.viridis(norm(sum(num(r, "drive_strain") for r in rs) / len(rs)))
                 good = [r for r in rs if not flagged(r)]
-                ax.plot([num(r, "omega_rad_s") for r in good], [num(r, "local_strain") for r in good], "-", color=colour, lw=1)
+                ax.plot(
+                    [num(r, "omega_rad_s") for r in good],
+                    [num(r, "local_strain") for r in good],
+                    "-",
+                    color=colour,
+                    lw=1,
+                )
                 for h, style in zip(harmonics, ("--", ":")):
-                    ax.plot([num(r, "omega_rad_s") for r in good], [num(r, h) for r in good], style, color=colour, lw=0.7)
+                    ax.plot(
+                        [num(r, "omega_rad_s") for r in good],
+                        [num(r, h) for r in good],
+                        style,
+                        color=colour,
+                        lw=0.7,
+                    )
                 bad = [r for r in rs if flagged(r)]
-                ax.plot([num(r, "omega_rad_s") for r in bad], [num(r, "local_strain") for r in bad], "x", color="0.5")
+                ax.plot(
+                    [num(r, "omega_rad_s") for r in bad],
+                    [num(r, "local_strain") for r in bad],
+                    "x",
+                    color="0.5",
+                )
             ax.set_yscale("log")
             ax.set_xlabel("omega [rad/s]")
             ax.set_ylabel("eps_local")
             ax.set_title("sigma = %s, mu_s = %s" % (kpa(sigma), fmt_mu(mu)))
-        fig.colorbar(cm.ScalarMappable(norm=norm, cmap=cm.viridis), ax=list(axes[0]), label="eps_drive")
+        fig.colorbar(
+            cm.ScalarMappable(norm=norm, cmap=cm.viridis), ax=list(axes[0]), label="eps_drive"
+        )
         return fig
 
     caption = (
@@ -447,20 +517,50 @@ def fig4(ctx, plt, colors, cm):
         raise Unsupported("modes.csv holds no resonance with a finite frequency and height")
     mu = ctx.baseline_friction(rows)
     rows = select(rows, friction=mu)
-    columns = ["sweep", "seed", "stress_Pa", "friction", "mode_id", "amplitude_m", "omega_rad_s", "peak_height"]
-    columns = [c for c in columns if c in ctx.tables["modes.csv"].header]
+    columns = [
+        "sweep",
+        "seed",
+        "stress_Pa",
+        "friction",
+        "mode_id",
+        "amplitude_m",
+        "omega_rad_s",
+        "peak_height",
+    ]
+    columns = present(ctx.tables["modes.csv"], columns)
     modes = Sidecar("fig4a_modes.csv", "modes.csv", columns, rows)
     sidecars, notes = [modes], []
-    points = select(ctx.rows("collapse_points.csv"), friction=mu) if "collapse_points.csv" in ctx.tables else []
+    points = (
+        select(ctx.rows("collapse_points.csv"), friction=mu)
+        if "collapse_points.csv" in ctx.tables
+        else []
+    )
     if points:
-        cols = [c for c in ("sweep", "seed", "friction", "mode", "axis", "stress_Pa", "scaled_strain", "scaled_omega_rad_s") if c in ctx.tables["collapse_points.csv"].header]
+        cols = present(
+            ctx.tables["collapse_points.csv"],
+            (
+                "sweep",
+                "seed",
+                "friction",
+                "mode",
+                "axis",
+                "stress_Pa",
+                "scaled_strain",
+                "scaled_omega_rad_s",
+            ),
+        )
         sidecars.append(Sidecar("fig4b_collapse.csv", "collapse_points.csv", cols, points))
     else:
         reasons = {r.get("note", "") for r in ctx.rows("collapse.csv")} - {"ok"}
-        notes.append("panel (b) not drawn: no collapsed points (%s)" % ("; ".join(sorted(reasons)) or "no hertz_collapse node"))
+        notes.append(
+            "panel (b) not drawn: no collapsed points (%s)"
+            % ("; ".join(sorted(reasons)) or "no hertz_collapse node")
+        )
 
     def draw():
-        fig, axes = plt.subplots(1, len(sidecars), figsize=(4.6 * len(sidecars), 3.4), squeeze=False)
+        fig, axes = plt.subplots(
+            1, len(sidecars), figsize=(4.6 * len(sidecars), 3.4), squeeze=False
+        )
         stresses = distinct(modes.rows, "stress_Pa")
         palette = {s: cm.plasma(i / max(1, len(stresses))) for i, s in enumerate(stresses)}
         ax = axes[0][0]
@@ -468,7 +568,15 @@ def fig4(ctx, plt, colors, cm):
         for s in stresses:
             for m in distinct(select(modes.rows, stress_Pa=s), "mode_id"):
                 rs = select(modes.rows, stress_Pa=s, mode_id=m)
-                ax.plot([num(r, "peak_height") for r in rs], [num(r, "omega_rad_s") for r in rs], markers[int(m) % len(markers)] + "-", color=palette[s], ms=4, lw=0.7, label="%s, mode %d" % (kpa(s), int(m)))
+                ax.plot(
+                    [num(r, "peak_height") for r in rs],
+                    [num(r, "omega_rad_s") for r in rs],
+                    markers[int(m) % len(markers)] + "-",
+                    color=palette[s],
+                    ms=4,
+                    lw=0.7,
+                    label="%s, mode %d" % (kpa(s), int(m)),
+                )
         ax.set_xscale("log")
         ax.set_xlabel("eps_local at the resonance (peak height)")
         ax.set_ylabel("omega [rad/s]")
@@ -479,7 +587,15 @@ def fig4(ctx, plt, colors, cm):
             pts = sidecars[1]
             for s in distinct(pts.rows, "stress_Pa"):
                 rs = select(pts.rows, stress_Pa=s)
-                ax.plot([num(r, "scaled_strain") for r in rs], [num(r, "scaled_omega_rad_s") for r in rs], "o-", ms=4, lw=0.7, color=palette.get(s, "k"), label=kpa(s))
+                ax.plot(
+                    [num(r, "scaled_strain") for r in rs],
+                    [num(r, "scaled_omega_rad_s") for r in rs],
+                    "o-",
+                    ms=4,
+                    lw=0.7,
+                    color=palette.get(s, "k"),
+                    label=kpa(s),
+                )
             ax.set_xscale("log")
             ax.set_xlabel("scaled strain eps (sigma_ref/sigma)^(2/3)")
             ax.set_ylabel("scaled omega (sigma_ref/sigma)^(1/6) [rad/s]")
@@ -528,13 +644,34 @@ def fig5(ctx, plt, colors, cm):
     stresses = distinct(rows, "stress_Pa")
     low, high = nearest(stresses, PAPER_SWEEP_LOW_STRESS), nearest(stresses, PAPER_HIGH_STRESS)
     panels = [(low, 0), (low, 1), (high, 0)]
-    panels = [p for i, p in enumerate(panels) if p not in panels[:i] and select(rows, stress_Pa=p[0], mode_id=p[1])]
+    panels = [
+        p
+        for i, p in enumerate(panels)
+        if p not in panels[:i] and select(rows, stress_Pa=p[0], mode_id=p[1])
+    ]
     if not panels:
         raise Unsupported("%s has no profile of mode 0 or 1" % MODE_SHAPES)
     chosen = [r for r in rows if (num(r, "stress_Pa"), num(r, "mode_id")) in panels]
-    columns = [c for c in ("seed", "stress_Pa", "amplitude_m", "friction", "mode_id", "omega_rad_s", "y_m", "signed_amplitude") if c in ctx.tables[MODE_SHAPES].header]
+    columns = present(
+        ctx.tables[MODE_SHAPES],
+        (
+            "seed",
+            "stress_Pa",
+            "amplitude_m",
+            "friction",
+            "mode_id",
+            "omega_rad_s",
+            "y_m",
+            "signed_amplitude",
+        ),
+    )
     side = Sidecar("fig5_mode_shapes.csv", MODE_SHAPES, columns, chosen)
-    heights = Sidecar("fig5_heights.csv", "samples.csv", ["seed", "stress_Pa", "height_m"], [r for r in select(ctx.rows("samples.csv"), seed=seed) if num(r, "stress_Pa") in stresses])
+    heights = Sidecar(
+        "fig5_heights.csv",
+        "samples.csv",
+        ["seed", "stress_Pa", "height_m"],
+        [r for r in select(ctx.rows("samples.csv"), seed=seed) if num(r, "stress_Pa") in stresses],
+    )
 
     def shapes(y, ly):
         return {
@@ -555,7 +692,13 @@ def fig5(ctx, plt, colors, cm):
             for (name, _), style in zip(shapes(0, ly).items(), ("-", "--", ":")):
                 f = [shapes(y, ly)[name] for y in ys]
                 scale = sum(d * g for d, g in zip(data, f)) / max(1e-300, sum(g * g for g in f))
-                ax.plot([scale * shapes(y, ly)[name] for y in fine], [y / ly for y in fine], style, lw=0.8, label=name)
+                ax.plot(
+                    [scale * shapes(y, ly)[name] for y in fine],
+                    [y / ly for y in fine],
+                    style,
+                    lw=0.8,
+                    label=name,
+                )
             ax.set_xlabel("signed eps_local")
             ax.set_ylabel("y / l_y")
             ax.set_title("%s, mode %d" % (kpa(s), int(m)))
@@ -580,6 +723,13 @@ def strain_axis(table):
     return "local_strain" if "local_strain" in table.header else "drive_strain"
 
 
+def trusted_layer_rows(ctx):
+    """layer_stats.csv without the rows of flagged steps, and the baseline friction of the rest."""
+    table = ctx.tables[LAYER]
+    rows = [r for r in table.rows if not flagged(r)]
+    return table, rows, ctx.baseline_friction(rows)
+
+
 @figure(
     "fig6_velocity_ratio",
     "Fig. 6",
@@ -587,33 +737,40 @@ def strain_axis(table):
     {LAYER: (LAYER_KEYS + ["velocity_ratio"], LAYER_PRODUCER)},
 )
 def fig6(ctx, plt, colors, cm):
-    table = ctx.tables[LAYER]
-    rows = [r for r in table.rows if not flagged(r)]
-    mu = ctx.baseline_friction(rows)
+    table, rows, mu = trusted_layer_rows(ctx)
     rows = select(rows, friction=mu, seed=ctx.first_seed(rows))
     sigma = nearest(distinct(rows, "stress_Pa"), PAPER_HIGH_STRESS)
     rows = select(rows, stress_Pa=sigma)
     ratios = [c for c in table.header if c.startswith("velocity_ratio")]
     x = strain_axis(table)
-    columns = [c for c in LAYER_KEYS + ["amplitude_m", "drive_strain", "local_strain", "omega_rad_s"] + ratios if c in table.header]
+    columns = present(
+        table, LAYER_KEYS + ["amplitude_m", "drive_strain", "local_strain", "omega_rad_s"] + ratios
+    )
     side = Sidecar("fig6_velocity_ratio.csv", LAYER, columns, rows)
     notes = []
     if abs(math.log(sigma / PAPER_HIGH_STRESS)) > math.log(1.5):
         notes.append("the campaign has no stress near 695 kPa: drawn at %s" % kpa(sigma))
     if len(ratios) < 2:
-        notes.append("one definition of v_local only (%s); the paper's (E_kin = M_g v^2/2 with the packing mass) is not exported under its own column" % ", ".join(ratios))
+        notes.append(
+            "one definition of v_local only (%s); the paper's (E_kin = M_g v^2/2 with the packing mass) is not exported under its own column"
+            % ", ".join(ratios)
+        )
 
     def draw():
         fig, ax = plt.subplots(figsize=(4.6, 3.4))
         rs = sorted(side.rows, key=lambda r: num(r, x))
         for c, m in zip(ratios, "os^D"):
             good = [r for r in rs if finite(r, x, c)]
-            ax.plot([num(r, x) for r in good], [num(r, c) for r in good], m + "-", ms=4, lw=0.8, label=c)
+            ax.plot(
+                [num(r, x) for r in good], [num(r, c) for r in good], m + "-", ms=4, lw=0.8, label=c
+            )
         ax.axhline(1.0, color="0.6", lw=0.6)
         ax.set_xscale("log")
         ax.set_xlabel(x.replace("_", " ") + " at the resonance")
         ax.set_ylabel("v_local / v_drive")
-        ax.set_title("sigma = %s, mu_s = %s, mode %s" % (kpa(sigma), fmt_mu(mu), side.rows[0]["mode"]))
+        ax.set_title(
+            "sigma = %s, mu_s = %s, mode %s" % (kpa(sigma), fmt_mu(mu), side.rows[0]["mode"])
+        )
         ax.legend()
         return fig
 
@@ -641,16 +798,28 @@ def fig7(ctx, plt, colors, cm):
     picked = sorted({amps[0], amps[len(amps) // 2], amps[-1]})
     notes = []
     if len(picked) < 3:
-        notes.append("the campaign has %d amplitude%s at this stress; the figure needs 3 for the linear, transition and softened regimes" % (len(picked), "s" if len(picked) > 1 else ""))
+        notes.append(
+            "the campaign has %d amplitude%s at this stress; the figure needs 3 for the linear, transition and softened regimes"
+            % (len(picked), "s" if len(picked) > 1 else "")
+        )
     if abs(math.log(sigma / PAPER_HIGH_STRESS)) > math.log(1.5):
         notes.append("the campaign has no stress near 695 kPa: drawn at %s" % kpa(sigma))
-    flags = [c for c in FLAG_COLUMNS if c in ctx.tables[STEPS].header]
+    flags = present(ctx.tables[STEPS], FLAG_COLUMNS)
     chosen = [r for r in rows if num(r, "amplitude_m") in picked]
-    side = Sidecar("fig7_contacts_vs_omega.csv", STEPS, STEP_KEYS + ["drive_strain", "local_strain", "coordination", "slipping_ratio"] + flags, chosen)
+    side = Sidecar(
+        "fig7_contacts_vs_omega.csv",
+        STEPS,
+        STEP_KEYS + ["drive_strain", "local_strain", "coordination", "slipping_ratio"] + flags,
+        chosen,
+    )
     note = flag_note(chosen, False)
     if note:
         notes.append(note)
-    names = ["lowest amplitude", "middle amplitude", "highest amplitude"] if len(picked) == 3 else ["amplitude %d" % (i + 1) for i in range(len(picked))]
+    names = (
+        ["lowest amplitude", "middle amplitude", "highest amplitude"]
+        if len(picked) == 3
+        else ["amplitude %d" % (i + 1) for i in range(len(picked))]
+    )
 
     def draw():
         fig, axes = plt.subplots(1, len(picked), figsize=(3.6 * len(picked), 3.4), squeeze=False)
@@ -667,7 +836,9 @@ def fig7(ctx, plt, colors, cm):
             z.set_ylabel("<Z_c>", color="r")
             for r in rs:
                 if flagged(r):
-                    ax.plot([num(r, "omega_rad_s")], [100 * num(r, "slipping_ratio")], "x", color="0.5")
+                    ax.plot(
+                        [num(r, "omega_rad_s")], [100 * num(r, "slipping_ratio")], "x", color="0.5"
+                    )
             ax.set_xlabel("omega [rad/s]")
             ax.set_ylabel("<SCR> [%]")
             ax.set_title("%s: A = %s m" % (name, fmt(amp)))
@@ -677,7 +848,13 @@ def fig7(ctx, plt, colors, cm):
         "<SCR> (black, left, percent), <Z_c> (red, right) and the eps_local spectrum (blue, "
         "scaled) of the probe layer against omega at %s, mu_s = %s, for the lowest, middle and "
         "highest drive amplitude (%s). Sample: %s; %s."
-        % (kpa(sigma), fmt_mu(mu), amplitudes_text(chosen), ctx.sample_text(), ctx.plan_text(chosen[0]["sweep"]))
+        % (
+            kpa(sigma),
+            fmt_mu(mu),
+            amplitudes_text(chosen),
+            ctx.sample_text(),
+            ctx.plan_text(chosen[0]["sweep"]),
+        )
     )
     return Plot([side], draw, caption, notes)
 
@@ -689,19 +866,28 @@ def fig7(ctx, plt, colors, cm):
     {LAYER: (LAYER_KEYS + ["coordination"], LAYER_PRODUCER)},
 )
 def fig8(ctx, plt, colors, cm):
-    table = ctx.tables[LAYER]
-    rows = [r for r in table.rows if not flagged(r)]
-    mu = ctx.baseline_friction(rows)
+    table, rows, mu = trusted_layer_rows(ctx)
     rows = select(rows, friction=mu)
     x = strain_axis(table)
-    columns = [c for c in LAYER_KEYS + ["amplitude_m", "drive_strain", "local_strain", "coordination"] if c in table.header]
+    columns = present(
+        table, LAYER_KEYS + ["amplitude_m", "drive_strain", "local_strain", "coordination"]
+    )
     side = Sidecar("fig8_coordination_at_resonance.csv", LAYER, columns, rows)
 
     def draw():
         fig, ax = plt.subplots(figsize=(4.6, 3.4))
-        for (s, seed), m in zip(sorted({(num(r, "stress_Pa"), int(r["seed"])) for r in side.rows}), "osD^v<>" * 10):
+        for (s, seed), m in zip(
+            sorted({(num(r, "stress_Pa"), int(r["seed"])) for r in side.rows}), "osD^v<>" * 10
+        ):
             rs = sorted(select(side.rows, stress_Pa=s, seed=seed), key=lambda r: num(r, x))
-            ax.plot([num(r, x) for r in rs], [num(r, "coordination") for r in rs], m + "-", ms=4, lw=0.8, label="%s, seed %d" % (kpa(s), seed))
+            ax.plot(
+                [num(r, x) for r in rs],
+                [num(r, "coordination") for r in rs],
+                m + "-",
+                ms=4,
+                lw=0.8,
+                label="%s, seed %d" % (kpa(s), seed),
+            )
         ax.set_xscale("log")
         ax.set_xlabel(x.replace("_", " ") + " at the resonance")
         ax.set_ylabel("<Z_c> of the probe layer")
@@ -724,8 +910,7 @@ def fig8(ctx, plt, colors, cm):
     {LAYER: (LAYER_KEYS + ["omega_rad_s", "coordination", "slipping_ratio"], LAYER_PRODUCER)},
 )
 def fig9(ctx, plt, colors, cm):
-    table = ctx.tables[LAYER]
-    rows = [r for r in table.rows if not flagged(r)]
+    table, rows, _ = trusted_layer_rows(ctx)
     rows = select(rows, seed=ctx.first_seed(rows))
     sigma = nearest(distinct(rows, "stress_Pa"), PAPER_HIGH_STRESS)
     rows = select(rows, stress_Pa=sigma)
@@ -733,10 +918,22 @@ def fig9(ctx, plt, colors, cm):
     if len(frictions) < 2:
         raise Unsupported(
             "the sweeps at %s use one friction (mu_s = %s); the study needs sweeps at two or more "
-            "(the paper: 0.22, 50, 1000 at 695 kPa)" % (kpa(sigma), ", ".join(fmt_mu(f) for f in frictions))
+            "(the paper: 0.22, 50, 1000 at 695 kPa)"
+            % (kpa(sigma), ", ".join(fmt_mu(f) for f in frictions))
         )
     x = strain_axis(table)
-    columns = [c for c in LAYER_KEYS + ["amplitude_m", "drive_strain", "local_strain", "omega_rad_s", "coordination", "slipping_ratio"] if c in table.header]
+    columns = present(
+        table,
+        LAYER_KEYS
+        + [
+            "amplitude_m",
+            "drive_strain",
+            "local_strain",
+            "omega_rad_s",
+            "coordination",
+            "slipping_ratio",
+        ],
+    )
     side = Sidecar("fig9_friction.csv", LAYER, columns, rows)
 
     def draw():
@@ -745,7 +942,14 @@ def fig9(ctx, plt, colors, cm):
             rs = sorted(select(side.rows, friction=mu), key=lambda r: num(r, x))
             xs = [num(r, x) for r in rs]
             for ax, col in zip(axes, ("omega_rad_s", "coordination", "slipping_ratio")):
-                ax.plot(xs, [num(r, col) for r in rs], m + "-", ms=4, lw=0.8, label="mu_s = %s" % fmt_mu(mu))
+                ax.plot(
+                    xs,
+                    [num(r, col) for r in rs],
+                    m + "-",
+                    ms=4,
+                    lw=0.8,
+                    label="mu_s = %s" % fmt_mu(mu),
+                )
         for ax, label, tag in zip(axes, ("omega [rad/s]", "<Z_c>", "<SCR>"), "abc"):
             ax.set_xscale("log")
             ax.set_xlabel(x.replace("_", " ") + " at the resonance")
@@ -757,7 +961,8 @@ def fig9(ctx, plt, colors, cm):
 
     caption = (
         "First resonance (a), <Z_c> (b) and <SCR> (c) of the probe layer against local strain at "
-        "%s for mu_s = %s. Sample: %s." % (kpa(sigma), ", ".join(fmt_mu(f) for f in frictions), ctx.sample_text())
+        "%s for mu_s = %s. Sample: %s."
+        % (kpa(sigma), ", ".join(fmt_mu(f) for f in frictions), ctx.sample_text())
     )
     return Plot([side], draw, caption)
 
@@ -770,14 +975,22 @@ def range_agreement(lo, hi, low, high):
     if low <= lo and hi <= high:
         return "inside the paper's range"
     if hi < low:
-        return "below the paper's range (our highest %+.0f%% from its low end)" % (100 * (hi - low) / low)
+        return "below the paper's range (our highest %+.0f%% from its low end)" % (
+            100 * (hi - low) / low
+        )
     if lo > high:
-        return "above the paper's range (our lowest %+.0f%% from its high end)" % (100 * (lo - high) / high)
+        return "above the paper's range (our lowest %+.0f%% from its high end)" % (
+            100 * (lo - high) / high
+        )
     return "overlaps the paper's range"
 
 
 def relative(value, paper):
-    return "%+.0f%% from %s" % (100 * (value - paper) / paper, fmt(paper)) if math.isfinite(value) else "n/a"
+    return (
+        "%+.0f%% from %s" % (100 * (value - paper) / paper, fmt(paper))
+        if math.isfinite(value)
+        else "n/a"
+    )
 
 
 def comparison(ctx):
@@ -787,29 +1000,58 @@ def comparison(ctx):
         rows.append({"quantity": quantity, "paper": paper, "ours": ours, "agreement": agreement})
 
     fits = [r for r in ctx.rows("power_laws.csv") if r.get("note") == "ok"]
-    for quantity, name, paper in (("bulk", "K exponent", 0.379), ("shear_modulus", "G exponent", 0.233)):
+    for quantity, name, paper in (
+        ("bulk", "K exponent", 0.379),
+        ("shear_modulus", "G exponent", 0.233),
+    ):
         mine = [r for r in fits if r.get("quantity") == quantity]
         if not mine:
-            reasons = {r.get("note", "") for r in ctx.rows("power_laws.csv") if r.get("quantity") == quantity}
-            add(name, fmt(paper), "n/a", "no fit: " + ("; ".join(sorted(reasons)) or "no moduli_vs_stress node"))
+            reasons = {
+                r.get("note", "")
+                for r in ctx.rows("power_laws.csv")
+                if r.get("quantity") == quantity
+            }
+            add(
+                name,
+                fmt(paper),
+                "n/a",
+                "no fit: " + ("; ".join(sorted(reasons)) or "no moduli_vs_stress node"),
+            )
             continue
         ours, agree = [], []
         for r in mine:
             a, lo, hi = num(r, "exponent"), num(r, "exponent_low"), num(r, "exponent_high")
-            ours.append("%s [%s, %s] (seed %s, %s stresses)" % (fmt(a), fmt(lo), fmt(hi), r["seed"], r.get("samples", "?")))
-            agree.append("paper inside our %s%% CI" % fmt(100 * num(r, "confidence")) if lo <= paper <= hi else "paper outside our CI (ours %+.0f%%)" % (100 * (a - paper) / paper))
+            ours.append(
+                "%s [%s, %s] (seed %s, %s stresses)"
+                % (fmt(a), fmt(lo), fmt(hi), r["seed"], r.get("samples", "?"))
+            )
+            agree.append(
+                "paper inside our %s%% CI" % fmt(100 * num(r, "confidence"))
+                if lo <= paper <= hi
+                else "paper outside our CI (ours %+.0f%%)" % (100 * (a - paper) / paper)
+            )
         add(name, fmt(paper), "; ".join(ours), "; ".join(agree))
 
     samples = ctx.rows("samples.csv")
-    for column, name, low, high in (("coordination", "Z_c of the samples", 4.38, 4.95), ("packing_fraction", "packing fraction phi", 0.60, 0.62)):
+    for column, name, low, high in (
+        ("coordination", "Z_c of the samples", 4.38, 4.95),
+        ("packing_fraction", "packing fraction phi", 0.60, 0.62),
+    ):
         values = [num(r, column) for r in samples if finite(r, column)]
         if values:
             lo, hi = min(values), max(values)
-            add(name, "%s-%s" % (fmt(low), fmt(high)), "%s-%s (%d samples)" % (fmt(lo, 4), fmt(hi, 4), len(values)), range_agreement(lo, hi, low, high))
+            add(
+                name,
+                "%s-%s" % (fmt(low), fmt(high)),
+                "%s-%s (%d samples)" % (fmt(lo, 4), fmt(hi, 4), len(values)),
+                range_agreement(lo, hi, low, high),
+            )
         else:
             add(name, "%s-%s" % (fmt(low), fmt(high)), "n/a", "no prepared sample in the export")
 
-    modes = [r for r in ctx.rows("modes.csv") if finite(r, "omega_rad_s") and r.get("mode_id") == "0"]
+    modes = [
+        r for r in ctx.rows("modes.csv") if finite(r, "omega_rad_s") and r.get("mode_id") == "0"
+    ]
     if modes and "amplitude_m" in ctx.tables["modes.csv"].header:
         mu = ctx.baseline_friction(modes)
         modes = select(modes, friction=mu)
@@ -822,22 +1064,31 @@ def comparison(ctx):
         add(
             "omega_1 near 695 kPa, and omega_1 l_y",
             "1.5e5 rad/s; omega l_y = 1.8e3 m rad/s with the printed l_y = 1.2 cm (1.5e3 with the l_y = 1.0 cm that 4100 beads at phi = 0.61 give)",
-            "%s rad/s at %s, lowest amplitude; l_y = %s m; omega l_y = %s m rad/s" % (fmt(w), kpa(sigma), fmt(ly), fmt(w * ly)),
-            "omega l_y is %s of the paper's (printed l_y)" % fmt(w * ly / 1.8e3, 2) if math.isfinite(ly) else "n/a",
+            "%s rad/s at %s, lowest amplitude; l_y = %s m; omega l_y = %s m rad/s"
+            % (fmt(w), kpa(sigma), fmt(ly), fmt(w * ly)),
+            "omega l_y is %s of the paper's (printed l_y)" % fmt(w * ly / 1.8e3, 2)
+            if math.isfinite(ly)
+            else "n/a",
         )
     else:
         add("omega_1 near 695 kPa", "1.5e5 rad/s", "n/a", "no tracked mode 0 in modes.csv")
 
     soft = [r for r in ctx.rows("softening.csv") if r.get("mode_id") == "0"]
     if soft:
-        onsets = ["%s at %s" % (fmt(num(r, "onset")), kpa(num(r, "stress_Pa"))) for r in soft if "onset" in r]
+        onsets = [
+            "%s at %s" % (fmt(num(r, "onset")), kpa(num(r, "stress_Pa")))
+            for r in soft
+            if "onset" in r
+        ]
         found = [num(r, "onset") for r in soft if "onset" in r and finite(r, "onset")]
         axis = ctx.campaign.get("analysis", {}).get("softening_axis", "")
         add(
             "softening onset (mode 0)",
             "linear below eps_drive ~ 1e-4",
             "; ".join(onsets) + (" (on the %s axis)" % axis if axis else ""),
-            ("onsets between %s and %s" % (fmt(min(found)), fmt(max(found)))) if found else "no onset within the amplitudes run",
+            ("onsets between %s and %s" % (fmt(min(found)), fmt(max(found))))
+            if found
+            else "no onset within the amplitudes run",
         )
     else:
         add("softening onset", "eps_drive ~ 1e-4", "n/a", "no softening.csv rows")
@@ -847,7 +1098,10 @@ def comparison(ctx):
         mu = ctx.baseline_friction(layer)
         sel = select(layer, friction=mu)
         sigma = nearest(distinct(sel, "stress_Pa"), PAPER_HIGH_STRESS)
-        sel = sorted(select(sel, stress_Pa=sigma, seed=ctx.first_seed(sel)), key=lambda r: num(r, "amplitude_m"))
+        sel = sorted(
+            select(sel, stress_Pa=sigma, seed=ctx.first_seed(sel)),
+            key=lambda r: num(r, "amplitude_m"),
+        )
         z = [num(r, "coordination") for r in sel]
         add(
             "<Z_c> at resonance: linear regime, and its maximum",
@@ -862,7 +1116,9 @@ def comparison(ctx):
                     "v_local/v_drive (%s), lowest to highest amplitude" % c,
                     "about 1 down to 0.5",
                     "%s to %s (%s)" % (fmt(vals[0]), fmt(vals[-1]), kpa(sigma)),
-                    "ratio falls by a factor %s (paper: 2)" % fmt(vals[0] / vals[-1], 2) if vals[-1] > 0 else "n/a",
+                    "ratio falls by a factor %s (paper: 2)" % fmt(vals[0] / vals[-1], 2)
+                    if vals[-1] > 0
+                    else "n/a",
                 )
     else:
         add("<Z_c> at resonance", "4.86; up to 5.71", "n/a", "no layer_stats rows")
@@ -870,25 +1126,49 @@ def comparison(ctx):
     steps = ctx.rows(STEPS)
     if steps and "slipping_ratio" in ctx.tables[STEPS].header:
         mu = ctx.baseline_friction(steps)
-        sel = [r for r in select(steps, friction=mu) if not flagged(r) and finite(r, "slipping_ratio")]
+        sel = [
+            r for r in select(steps, friction=mu) if not flagged(r) and finite(r, "slipping_ratio")
+        ]
         sigma = nearest(distinct(sel, "stress_Pa"), PAPER_HIGH_STRESS)
         best = max(select(sel, stress_Pa=sigma), key=lambda r: num(r, "slipping_ratio"))
         add(
             "largest <SCR> near 695 kPa",
             "about 20% (695 kPa)",
-            "%s%% (%s, A = %s m, omega = %s rad/s)" % (fmt(100 * num(best, "slipping_ratio")), kpa(num(best, "stress_Pa")), fmt(num(best, "amplitude_m")), fmt(num(best, "omega_rad_s"))),
+            "%s%% (%s, A = %s m, omega = %s rad/s)"
+            % (
+                fmt(100 * num(best, "slipping_ratio")),
+                kpa(num(best, "stress_Pa")),
+                fmt(num(best, "amplitude_m")),
+                fmt(num(best, "omega_rad_s")),
+            ),
             "%s of the paper's" % fmt(num(best, "slipping_ratio") / 0.20, 2),
         )
         frictions = distinct(steps, "friction")
         if len(frictions) >= 2:
+
             def peak_scr(m):
-                vals = [num(r, "slipping_ratio") for r in select(steps, friction=m) if not flagged(r) and finite(r, "slipping_ratio")]
+                vals = [
+                    num(r, "slipping_ratio")
+                    for r in select(steps, friction=m)
+                    if not flagged(r) and finite(r, "slipping_ratio")
+                ]
                 return max(vals) if vals else float("nan")
+
             lo, hi = frictions[0], frictions[-1]
             ratio = peak_scr(lo) / peak_scr(hi) if peak_scr(hi) > 0 else float("inf")
-            add("largest <SCR> at mu_s = %s over that at mu_s = %s" % (fmt_mu(lo), fmt_mu(hi)), "about 1e3 (0.22 against 1000)", fmt(ratio), "ours %s of the paper's" % fmt(ratio / 1e3, 2))
+            add(
+                "largest <SCR> at mu_s = %s over that at mu_s = %s" % (fmt_mu(lo), fmt_mu(hi)),
+                "about 1e3 (0.22 against 1000)",
+                fmt(ratio),
+                "ours %s of the paper's" % fmt(ratio / 1e3, 2),
+            )
         else:
-            add("<SCR> ratio, mu_s = 0.22 against 1000", "about 1e3", "n/a", "the campaign sweeps one friction (mu_s = %s)" % fmt_mu(frictions[0]))
+            add(
+                "<SCR> ratio, mu_s = 0.22 against 1000",
+                "about 1e3",
+                "n/a",
+                "the campaign sweeps one friction (mu_s = %s)" % fmt_mu(frictions[0]),
+            )
     else:
         add("largest <SCR>", "about 20%", "n/a", "no sweep steps in the export")
     return rows
@@ -899,12 +1179,19 @@ def comparison(ctx):
 
 def provenance_text(summary):
     p = summary.get("provenance", {})
+
     def one(x):
         if not x.get("git_commit"):
             return "an unrecorded build"
         return "grainsweep %s, commit %s%s, %s build (%s), pair kernel %s" % (
-            x.get("version", "?"), x.get("git_commit", "?")[:12], " (modified)" if x.get("git_dirty") else "",
-            x.get("build_type", "?"), x.get("arch_flags", "?"), x.get("instruction_set", "?"))
+            x.get("version", "?"),
+            x.get("git_commit", "?")[:12],
+            " (modified)" if x.get("git_dirty") else "",
+            x.get("build_type", "?"),
+            x.get("arch_flags", "?"),
+            x.get("instruction_set", "?"),
+        )
+
     exported = p.get("exported_by")
     computed = p.get("computed_by", [])
     text = "Exported by %s." % one(exported) if exported else ""
@@ -919,17 +1206,37 @@ def write_report(out_dir, summary, results, table):
     desc = summary.get("campaign", {}).get("description")
     if desc:
         lines += [desc, ""]
-    lines += [provenance_text(summary), "", "The numbers behind every figure are in figures/*.csv (rows of the export in data/, docs/export-format.md)."]
+    lines += [
+        provenance_text(summary),
+        "",
+        "The numbers behind every figure are in figures/*.csv (rows of the export in data/, docs/export-format.md).",
+    ]
     missing = summary.get("missing", [])
     if missing:
-        lines += ["", "**%d node(s) of the campaign are not in the cache**; figures use what is: %s" % (len(missing), ", ".join(missing))]
+        lines += [
+            "",
+            "**%d node(s) of the campaign are not in the cache**; figures use what is: %s"
+            % (len(missing), ", ".join(missing)),
+        ]
     lines += ["", "## Figures", ""]
     for r in drawn:
-        lines += ["### %s: %s" % (r["paper"], r["title"]), "", "![%s](figures/%s.png)" % (r["id"], r["id"]), ""]
+        lines += [
+            "### %s: %s" % (r["paper"], r["title"]),
+            "",
+            "![%s](figures/%s.png)" % (r["id"], r["id"]),
+            "",
+        ]
         lines += ["*%s*" % r["caption"], ""]
         for n in r["notes"]:
             lines += ["- Note: %s" % n]
-        lines += ["- Files: [SVG](figures/%s.svg); plotted numbers: %s" % (r["id"], ", ".join("[%s](figures/%s)" % (s["file"], s["file"]) for s in r["sidecars"])), ""]
+        lines += [
+            "- Files: [SVG](figures/%s.svg); plotted numbers: %s"
+            % (
+                r["id"],
+                ", ".join("[%s](figures/%s)" % (s["file"], s["file"]) for s in r["sidecars"]),
+            ),
+            "",
+        ]
     lines += ["## Not drawn", ""]
     not_drawn = [r for r in results if r["status"] != "drawn"]
     partial = [(r, n) for r in drawn for n in r["notes"] if n.startswith("panel")]
@@ -938,12 +1245,23 @@ def write_report(out_dir, summary, results, table):
         for r in not_drawn:
             lines += ["| %s: %s | %s |" % (r["paper"], r["title"], r["reason"])]
         for r, n in partial:
-            lines += ["| %s, %s | %s |" % (r["paper"], n.split(" not drawn")[0], n.split(": ", 1)[-1])]
+            lines += [
+                "| %s, %s | %s |" % (r["paper"], n.split(" not drawn")[0], n.split(": ", 1)[-1])
+            ]
     else:
         lines += ["Every figure was drawn."]
-    lines += ["", "## Paper against ours", "", "| quantity | paper | ours | agreement |", "| --- | --- | --- | --- |"]
+    lines += [
+        "",
+        "## Paper against ours",
+        "",
+        "| quantity | paper | ours | agreement |",
+        "| --- | --- | --- | --- |",
+    ]
     for row in table:
-        lines += ["| %s | %s | %s | %s |" % tuple(row[k].replace("|", "/") for k in ("quantity", "paper", "ours", "agreement"))]
+        lines += [
+            "| %s | %s | %s | %s |"
+            % tuple(row[k].replace("|", "/") for k in ("quantity", "paper", "ours", "agreement"))
+        ]
     lines += [""]
     with open(os.path.join(out_dir, "report.md"), "w") as f:
         f.write("\n".join(lines))
@@ -956,7 +1274,9 @@ def main():
     args = parser.parse_args()
     plt, colors, cm = import_matplotlib()
     if not os.path.isfile(os.path.join(args.data, "summary.json")):
-        fail("%s holds no export (summary.json is missing): run grainsweep export first" % args.data)
+        fail(
+            "%s holds no export (summary.json is missing): run grainsweep export first" % args.data
+        )
     with open(os.path.join(args.data, "summary.json")) as f:
         summary = json.load(f)
     tables = load_tables(args.data)
@@ -965,7 +1285,17 @@ def main():
     os.makedirs(fig_dir, exist_ok=True)
     results = []
     for fig in FIGURES:
-        entry = {"id": fig.id, "paper": fig.paper, "title": fig.title, "status": "not drawn", "reason": "", "caption": "", "notes": [], "files": [], "sidecars": []}
+        entry = {
+            "id": fig.id,
+            "paper": fig.paper,
+            "title": fig.title,
+            "status": "not drawn",
+            "reason": "",
+            "caption": "",
+            "notes": [],
+            "files": [],
+            "sidecars": [],
+        }
         reason = unmet_needs(fig, tables)
         plot = None
         if reason is None:
@@ -982,11 +1312,18 @@ def main():
         drawing = plot.draw()
         for ext in ("png", "svg"):
             name = "%s.%s" % (fig.id, ext)
-            drawing.savefig(os.path.join(fig_dir, name), dpi=DPI, metadata={"Date": None} if ext == "svg" else {"Software": None})
+            drawing.savefig(
+                os.path.join(fig_dir, name),
+                dpi=DPI,
+                metadata={"Date": None} if ext == "svg" else {"Software": None},
+            )
             entry["files"].append("figures/" + name)
         plt.close(drawing)
         entry.update(status="drawn", caption=plot.caption, notes=plot.notes)
-        entry["sidecars"] = [{"file": s.name, "source": s.source, "columns": s.columns, "rows": len(s.rows)} for s in plot.sidecars]
+        entry["sidecars"] = [
+            {"file": s.name, "source": s.source, "columns": s.columns, "rows": len(s.rows)}
+            for s in plot.sidecars
+        ]
         results.append(entry)
     table = comparison(ctx)
     write_report(args.to, summary, results, table)
