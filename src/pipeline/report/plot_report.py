@@ -170,11 +170,14 @@ def unmet_needs(fig, tables):
     for table, (columns, producer) in fig.needs.items():
         if table not in tables:
             return "the export has no %s (%s)" % (table, producer)
+        if not tables[table].rows:
+            return "%s has no rows: no such node of the campaign is in the cache (%s)" % (
+                table,
+                producer,
+            )
         lacking = tables[table].missing(columns)
         if lacking:
             return "%s has no column %s (%s)" % (table, ", ".join(lacking), producer)
-        if not tables[table].rows:
-            return "%s has no rows (%s)" % (table, producer)
     return None
 
 
@@ -1122,6 +1125,41 @@ def comparison(ctx):
                 )
     else:
         add("<Z_c> at resonance", "4.86; up to 5.71", "n/a", "no layer_stats rows")
+
+    sound = [
+        (name, r)
+        for name, t in sorted(ctx.tables.items())
+        if name.startswith("sound_speed")
+        for r in t.rows
+        if "stress_Pa" in r and ("modulus_Pa" in r or "modulus" in r)
+    ]
+    moduli = [
+        r for r in ctx.rows("moduli_vs_stress.csv") if finite(r, "bulk_Pa", "shear_modulus_Pa")
+    ]
+    if sound and moduli:
+        parts = []
+        for name, r in sound:
+            rho_c2 = num(r, "modulus_Pa" if "modulus_Pa" in r else "modulus")
+            same = select(moduli, stress_Pa=num(r, "stress_Pa"), seed=int(r["seed"]))
+            if same:
+                m = num(same[0], "bulk_Pa") + 4 * num(same[0], "shear_modulus_Pa") / 3
+                parts.append(
+                    "%s: %s against M = %s Pa (%s)"
+                    % (kpa(num(r, "stress_Pa")), fmt(rho_c2), fmt(m), fmt(rho_c2 / m, 2))
+                )
+        add(
+            "rho c^2 from the resonance against M = K + 4G/3 from the cycles",
+            "K = rho c^2 ~ 625 MPa at 695 kPa, consistent with the static test",
+            "; ".join(parts) or "n/a",
+            "ratio rho c^2 / M in parentheses",
+        )
+    else:
+        add(
+            "rho c^2 from the resonance against the cycles' moduli",
+            "K = rho c^2 ~ 625 MPa at 695 kPa (c = lambda omega / 2 pi, lambda = 2 l_y)",
+            "n/a",
+            "no sound_speed table in the export (a node storing analysis::SoundSpeed: modulus, per stress)",
+        )
 
     steps = ctx.rows(STEPS)
     if steps and "slipping_ratio" in ctx.tables[STEPS].header:

@@ -244,6 +244,22 @@ def main():
             }
         ],
     )
+    sound = []
+    for s in SWEPT:
+        w0 = resonance(s, 0, 1e-8)[0]
+        c = 2 * HEIGHT[s] * w0 / (2 * math.pi)
+        sound.append(
+            {
+                "seed": SEED,
+                "stress_Pa": s,
+                "omega": w0,
+                "height": HEIGHT[s],
+                "speed": c,
+                "density": 1500.0,
+                "modulus": 1500.0 * c * c,
+            }
+        )
+    write(out, "sound_speed_sound_speed.csv", sound)
     summary = {
         "workflow": "synthetic",
         "nodes": 0,

@@ -178,6 +178,9 @@ TEST(Report, SyntheticExportWithEveryColumnDrawsEveryFigure) {
   const std::string md = test::read_file(out + "/report.md");
   EXPECT_NE(md.find("largest <SCR> at mu_s = 0.22 over that at mu_s = 1000"), std::string::npos)
       << md;
+  // A sound-speed table: rho c^2 is set beside M = K + 4G/3 of the same sample.
+  EXPECT_NE(md.find("700 kPa: "), std::string::npos) << md;
+  EXPECT_NE(md.find("against M = "), std::string::npos) << md;
 }
 
 }  // namespace
