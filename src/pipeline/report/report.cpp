@@ -31,6 +31,10 @@ ReportResult write_report(const Workflow& workflow, const Campaign& campaign, Ca
   result.python = find_plotting_python(options.python);
   fs::create_directories(dir);
   const std::string data = dir + "/data", script = dir + "/plot_report.py";
+  // data/ and figures/ belong to the report: what an earlier report left there (a table of a
+  // node kind this campaign lacks, a figure it cannot draw) must not be read or shown again.
+  fs::remove_all(data);
+  fs::remove_all(dir + "/figures");
   result.exported = export_campaign(workflow, campaign, store, data);
   const std::string text = plot_script_text();
   io::write_atomically(script, [&](const std::string& temporary) {

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "pipeline/report/python_runner.hpp"
@@ -72,8 +73,16 @@ void expect_sidecars_are_export_rows(const std::string& report, const std::strin
 TEST(Report, DrawsWhatTheCampaignSupportsAndListsTheRest) {
   const test::CachedCampaign c = test::cached_report_campaign();
   const std::string out = test_dir() + "/report";
+  // What an earlier report in the same directory could have left: a mode-shape table and a
+  // friction figure this campaign cannot have. Neither may be read or shown.
+  fs::create_directories(out + "/data");
+  fs::create_directories(out + "/figures");
+  std::ofstream(out + "/data/mode_shape_profile.csv")
+      << "seed,stress_Pa,mode_id,y_m,signed_amplitude\n3,1e+05,0,0.001,1e-05\n";
+  std::ofstream(out + "/figures/fig9_friction.png") << "stale";
   ASSERT_EQ(test::run_grainsweep({"report", c.workflow, "--cache", c.cache, "--to", out}, c.log), 0)
       << test::read_file(c.log);
+  EXPECT_FALSE(fs::exists(out + "/data/mode_shape_profile.csv"));
   const json doc = json::parse(test::read_file(out + "/figures.json"));
   std::set<std::string> drawn, listed;
   const std::string md = test::read_file(out + "/report.md");
