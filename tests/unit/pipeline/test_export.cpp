@@ -125,12 +125,16 @@ void expect_provenance(const json& p) {
 TEST_F(Export, ManifestsAndSummaryRecordProvenance) {
   const json summary = json::parse(test::read_file(out_ + "/summary.json"));
   expect_provenance(summary.at("provenance").at("exported_by"));
-  ASSERT_EQ(summary.at("provenance").at("computed_by").size(), 1u);
-  expect_provenance(summary.at("provenance").at("computed_by").at(0));
+  // The cache outlives a build, so its entries may come from several commits: computed_by lists
+  // each distinct build once.
+  const json& computed = summary.at("provenance").at("computed_by");
+  ASSERT_FALSE(computed.empty());
+  for (const json& p : computed) expect_provenance(p);
   int manifests = 0;
   for (const auto& e : fs::recursive_directory_iterator(campaign_.cache + "/entries"))
     if (e.path().filename() == "manifest.json") {
-      expect_provenance(json::parse(test::read_file(e.path().string())).at("provenance"));
+      const json p = json::parse(test::read_file(e.path().string())).at("provenance");
+      expect_provenance(p);
       ++manifests;
     }
   EXPECT_GT(manifests, 20);
