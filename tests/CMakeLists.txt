@@ -17,3 +17,20 @@ foreach(dir unit/analysis unit/dem unit/io unit/protocols unit/pipeline validati
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# A tiny campaign through a real one-machine Slurm (label cluster): only where Slurm's Debian
+# packages are installed (GRAINSWEEP_WITH_SLURM=1 scripts/install-deps.sh, as the README's test
+# command does). It starts and stops its own Slurm, and runs alone: its jobs time a limit.
+find_program(GS_SLURMCTLD slurmctld PATHS /usr/sbin /sbin)
+find_program(GS_SLURMD slurmd PATHS /usr/sbin /sbin)
+find_program(GS_MUNGED munged PATHS /usr/sbin /sbin)
+find_program(GS_SBATCH sbatch)
+if(TARGET grainsweep_pipeline AND GS_SLURMCTLD AND GS_SLURMD AND GS_MUNGED AND GS_SBATCH)
+  add_test(NAME cluster.slurm_campaign
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_campaign.sh $<TARGET_FILE:grainsweep>
+      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/test-output/cluster)
+  set_tests_properties(cluster.slurm_campaign PROPERTIES LABELS cluster TIMEOUT 900 RUN_SERIAL TRUE)
+else()
+  message(STATUS "cluster test skipped: Slurm is not installed "
+                 "(GRAINSWEEP_WITH_SLURM=1 scripts/install-deps.sh installs it)")
+endif()

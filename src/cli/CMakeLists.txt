@@ -3,7 +3,7 @@ file(READ ${GS_DEFAULT_SCENE} GS_DEFAULT_SCENE_JSON)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_DEFAULT_SCENE})
 configure_file(embedded_defaults.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/embedded_defaults.hpp @ONLY)
 
-add_executable(grainsweep main.cpp scene_command.cpp bench_command.cpp bench_kernel.cpp protocol_command.cpp run_command.cpp workflow_commands.cpp)
+add_executable(grainsweep main.cpp scene_command.cpp bench_command.cpp bench_kernel.cpp protocol_command.cpp run_command.cpp slurm_options.cpp node_command.cpp workflow_commands.cpp)
 target_include_directories(grainsweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(grainsweep PRIVATE grainsweep_io grainsweep_protocols grainsweep_analysis CLI11::CLI11)
 # The workflow commands (run, validate, status, export, gc) need the workflow engine.

@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "cli/bench_command.hpp"
+#include "cli/node_command.hpp"
 #include "cli/protocol_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/scene_command.hpp"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   gs::cli::add_bench_command(app);
   gs::cli::add_protocol_command(app);
   gs::cli::add_run_command(app);
+  gs::cli::add_node_command(app);
   gs::cli::add_workflow_commands(app);
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <memory>
 
+#include "cli/slurm_options.hpp"
 #include "pipeline/campaign_run.hpp"
 #include "pipeline/exec/console_observer.hpp"
 
@@ -32,6 +33,7 @@ struct RunOptionsCli {
   bool wait = false;
   bool quiet = false;
   double interval = 5.0;
+  ExecutorChoice executor;
 };
 
 int run(const RunOptionsCli& o) {
@@ -46,13 +48,22 @@ int run(const RunOptionsCli& o) {
   std::signal(SIGINT, on_sigint);
   std::signal(SIGTERM, on_sigint);
   pipeline::ConsoleObserver observer(stdout, o.interval, o.quiet);
-  const pipeline::RunReport report =
-      pipeline::run_campaign(w, {o.cache, o.wait}, options, observer);
+  pipeline::RunReport report;
+  if (o.executor.executor == "slurm") {
+    pipeline::SlurmRunOptions slurm = slurm_run_options(o.executor, o.workflow);
+    slurm.interrupt = &g_interrupt;
+    report = pipeline::run_campaign_on_slurm(w, {o.cache, o.wait}, slurm, observer);
+  } else {
+    report = pipeline::run_campaign(w, {o.cache, o.wait}, options, observer);
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   const bool interrupted = g_interrupt.load();
   if (interrupted)
-    std::printf("\ninterrupted: rerun the same command to resume from the checkpoints\n");
+    std::printf("\ninterrupted: rerun the same command to resume from the checkpoints%s\n",
+                o.executor.executor == "slurm"
+                    ? " (jobs still queued or running are left alone and picked up)"
+                    : "");
   pipeline::print_run_summary(stdout, w.campaign, report);
   if (interrupted) return 130;
   return report.complete() ? 0 : 1;
@@ -78,6 +89,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--quiet,-q", opt->quiet, "Print only failures and the summary");
   cmd->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
       ->capture_default_str();
+  add_executor_options(cmd, opt->executor);
   cmd->callback([opt] {
     const int code = run(*opt);
     std::fflush(stdout);

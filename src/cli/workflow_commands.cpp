@@ -44,6 +44,7 @@ void validate(const Options& o) {
 void status(const Options& o) {
   const pipeline::LoadedWorkflow w = pipeline::load_campaign(o.workflow);
   pipeline::CacheStore store(o.cache);
+  store.open(pipeline::CacheAccess::read);
   const pipeline::CampaignStatus s = pipeline::campaign_status(w.campaign, store);
   pipeline::print_status(stdout, w.campaign, s, o.rate,
                          o.threads > 0 ? o.threads : pipeline::default_threads());
@@ -52,6 +53,7 @@ void status(const Options& o) {
 int export_results(const Options& o) {
   const pipeline::LoadedWorkflow w = pipeline::load_campaign(o.workflow);
   pipeline::CacheStore store(o.cache);
+  store.open(pipeline::CacheAccess::read);
   std::unique_ptr<pipeline::CacheLock> lock;
   if (store.exists())
     lock = std::make_unique<pipeline::CacheLock>(o.cache, pipeline::CacheLock::Mode::shared, o.wait,
@@ -73,10 +75,12 @@ void gc(const Options& o) {
   std::vector<pipeline::Campaign> keep;
   for (const std::string& f : o.workflows) keep.push_back(pipeline::load_campaign(f).campaign);
   pipeline::CacheStore store(o.cache);
+  store.open(pipeline::CacheAccess::read);  // an absent cache is not created
   if (!store.exists()) {
     std::printf("no cache at %s: nothing to do\n", o.cache.c_str());
     return;
   }
+  store.open(pipeline::CacheAccess::write);
   pipeline::CacheLock lock(o.cache, pipeline::CacheLock::Mode::exclusive, o.wait, "gc");
   const pipeline::GcReport r = pipeline::collect_garbage(store, keep, o.dry_run);
   std::printf(

@@ -21,13 +21,22 @@ add_library(grainsweep_pipeline STATIC
   graph/cost.cpp
   graph/campaign.cpp
   store/artifact.cpp
+  store/file_lock.cpp
   store/cache_lock.cpp
+  store/entry_lock.cpp
+  store/cache_directory.cpp
   store/cache_store.cpp
   stages/state_files.cpp
   stages/sweep_records.cpp
   stages/dem_stages.cpp
   stages/analysis_stages.cpp
   stages/run_stage.cpp
+  exec/node_runner.cpp
+  exec/subprocess.cpp
+  exec/slurm_client.cpp
+  exec/slurm_job_script.cpp
+  exec/slurm_records.cpp
+  exec/slurm_executor.cpp
   exec/executor.cpp
   exec/console_observer.cpp
   report/csv_table.cpp

@@ -79,6 +79,9 @@ void ConsoleObserver::finished(const NodeSpec& node, const NodeReport& r) {
     case NodeOutcome::skipped:
       std::fprintf(out_, "[skip  ] %s (an input is missing)\n", node.label.c_str());
       break;
+    case NodeOutcome::busy:
+      std::fprintf(out_, "[busy  ] %s: %s\n", node.label.c_str(), r.error.c_str());
+      break;
     case NodeOutcome::pending:
       break;
   }
@@ -90,19 +93,29 @@ void ConsoleObserver::warning(const std::string& text) {
   std::fprintf(stderr, "grainsweep: warning: %s\n", text.c_str());
 }
 
+void ConsoleObserver::event(const NodeSpec& node, const std::string& tag, const std::string& text) {
+  std::lock_guard<std::mutex> guard(mutex_);
+  if (quiet_ && tag != "FAILED") return;
+  std::fprintf(out_, "[%-6s] %s: %s\n", tag.c_str(), node.label.c_str(), text.c_str());
+  std::fflush(out_);
+}
+
 void print_run_summary(std::FILE* out, const Campaign& c, const RunReport& report) {
-  std::fprintf(out,
-               "\nsummary of campaign %s (%d threads: %d DEM state(s) at once x %d stepper "
-               "thread(s); at most %d were alive)\n",
-               c.name.c_str(), report.threads, report.dem_states, report.stepper_threads,
-               report.peak_dem_states);
+  if (report.executor.empty())
+    std::fprintf(out,
+                 "\nsummary of campaign %s (%d threads: %d DEM state(s) at once x %d stepper "
+                 "thread(s); at most %d were alive)\n",
+                 c.name.c_str(), report.threads, report.dem_states, report.stepper_threads,
+                 report.peak_dem_states);
+  else
+    std::fprintf(out, "\nsummary of campaign %s (%s)\n", c.name.c_str(), report.executor.c_str());
   std::fprintf(out, "%-11s %10s %14s  %s\n", "outcome", "wall", "DEM steps", "node");
   for (std::size_t k = 0; k < c.nodes.size(); ++k) {
     const NodeReport& r = report.nodes[k];
-    std::fprintf(out, "%-11s %10s %14s  %s%s\n", to_string(r.outcome),
+    std::fprintf(out, "%-11s %10s %14s  %s%s%s%s\n", to_string(r.outcome),
                  r.outcome == NodeOutcome::ran ? format_duration(r.wall_seconds).c_str() : "-",
                  r.steps ? format_count(r.steps).c_str() : "-", c.nodes[k].label.c_str(),
-                 r.resumed ? " (resumed)" : "");
+                 r.resumed ? " (resumed)" : "", r.note.empty() ? "" : "  ", r.note.c_str());
   }
   const int failed = report.count(NodeOutcome::failed),
             stopped = report.count(NodeOutcome::interrupted),

@@ -20,6 +20,7 @@ class ConsoleObserver : public RunObserver {
   void progress(const NodeSpec& node, const NodeProgress& p) override;
   void finished(const NodeSpec& node, const NodeReport& r) override;
   void warning(const std::string& text) override;
+  void event(const NodeSpec& node, const std::string& tag, const std::string& text) override;
 
  private:
   struct Running {

@@ -5,12 +5,12 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include <chrono>
-#include <ctime>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include "core/error.hpp"
+#include "pipeline/exec/node_runner.hpp"
 
 namespace gs::pipeline {
 
@@ -31,6 +31,8 @@ const char* to_string(NodeOutcome o) {
       return "failed";
     case NodeOutcome::skipped:
       return "skipped";
+    case NodeOutcome::busy:
+      return "busy";
   }
   return "?";
 }
@@ -59,15 +61,6 @@ struct Msg {
   std::string key;
 };
 struct Token {};
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buffer[32];
-  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buffer;
-}
 
 class Run {
  public:
@@ -181,9 +174,10 @@ class Run {
       std::get<1>(out).try_put({k, false, ""});
       return;
     }
+    // Only a check here: a corrupt entry is removed by work(), under the node's entry lock.
     bool cached = false;
     try {
-      cached = store_.lookup(node.key, node.label);
+      cached = store_.check(node.key).state == CacheStore::State::valid;
     } catch (const std::exception& e) {
       obs_.warning(msg("cannot check the cache entry of ", node.label, ": ", e.what()));
     }
@@ -198,12 +192,6 @@ class Run {
 
   Msg work(std::size_t k) {
     const NodeSpec& node = c_.nodes[k];
-    NodeReport& r = reports_[k];
-    if (opt_.interrupt && opt_.interrupt->load()) {
-      r.outcome = NodeOutcome::interrupted;  // never started
-      obs_.finished(node, r);
-      return {k, false, ""};
-    }
     const bool dem = node.dem();
     if (dem) {
       const int now = ++live_dem_;
@@ -211,47 +199,14 @@ class Run {
       while (now > peak && !peak_dem_.compare_exchange_weak(peak, now)) {
       }
     }
-    obs_.started(node, dem);
-    const auto t0 = Clock::now();
-    std::string staging;
-    try {
-      StageEnv env{store_, dem ? stepper_threads_ : 1, opt_.interrupt,
-                   [this, &node](const NodeProgress& p) { obs_.progress(node, p); },
-                   [this](const std::string& w) { obs_.warning(w); }};
-      staging = store_.stage(node.key);
-      const StageResult result = run_stage(c_, k, env, staging);
-      r.steps = result.steps;
-      r.resumed = result.resumed;
-      r.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (result.status == StageStatus::interrupted) {
-        store_.discard(staging);
-        r.outcome = NodeOutcome::interrupted;
-      } else {
-        std::vector<std::string> input_keys;
-        for (std::size_t in : node.inputs) input_keys.push_back(c_.nodes[in].key);
-        store_.commit(staging, node.key,
-                      {{"kind", to_string(node.kind)},
-                       {"label", node.label},
-                       {"stage_version", stage_version(node.kind)},
-                       {"key_schema", kKeySchemaVersion},
-                       {"params", node.params},
-                       {"inputs", input_keys},
-                       {"created_utc", utc_now()},
-                       {"wall_seconds", r.wall_seconds},
-                       {"dem_steps", r.steps},
-                       {"resumed", r.resumed}});
-        store_.remove_partial(node.key);
-        r.outcome = NodeOutcome::ran;
-      }
-    } catch (const std::exception& e) {
-      if (!staging.empty()) store_.discard(staging);
-      r.outcome = NodeOutcome::failed;
-      r.error = e.what();
-      r.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    }
+    ComputeOptions options;
+    options.threads = stepper_threads_;
+    options.interrupt = opt_.interrupt;
+    NodeReport& r = reports_[k];
+    r = compute_node(c_, k, store_, options, obs_);
     if (dem) --live_dem_;
     obs_.finished(node, r);
-    const bool ok = r.outcome == NodeOutcome::ran;
+    const bool ok = r.outcome == NodeOutcome::ran || r.outcome == NodeOutcome::cached;
     return {k, ok, ok ? node.key : std::string()};
   }
 

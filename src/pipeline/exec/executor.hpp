@@ -7,7 +7,8 @@
 //   gate(k): multifunction_node, serial; collects one message per input, then either reports
 //            the cached entry to the consumers, or skips (an input failed), or sends k on
 //   DEM nodes:      gate -> buffer -> reserving join <- token pool (buffer_node of L tokens)
-//                          -> work(k), serial: runs the stage, returns its token to the pool
+//                          -> work(k), serial: compute_node (entry lock, stage, commit),
+//                             returns its token to the pool
 //   analysis nodes: gate -> work(k), serial
 //   work(k), gate(k) -> gate(consumer) for every consumer
 // The token pool is the limiter: at most L DEM states are alive at once, each stepped by
@@ -26,7 +27,8 @@
 
 namespace gs::pipeline {
 
-enum class NodeOutcome { pending, cached, ran, interrupted, failed, skipped };
+/// busy: another process holds the node's entry lock (it is being computed elsewhere).
+enum class NodeOutcome { pending, cached, ran, interrupted, failed, skipped, busy };
 const char* to_string(NodeOutcome outcome);
 
 struct NodeReport {
@@ -35,6 +37,7 @@ struct NodeReport {
   std::int64_t steps = 0;
   bool resumed = false;
   std::string error;
+  std::string note;  ///< shown after the node in the summary (e.g. the Slurm job ids)
 };
 
 /// Observer of a run (the CLI prints; tests record). Calls may come from several threads.
@@ -44,6 +47,8 @@ struct RunObserver {
   virtual void progress(const NodeSpec&, const NodeProgress&) {}
   virtual void finished(const NodeSpec&, const NodeReport&) {}
   virtual void warning(const std::string&) {}
+  /// Something an executor did with a node, e.g. tag "submit", text "job 1234".
+  virtual void event(const NodeSpec&, const std::string& /*tag*/, const std::string& /*text*/) {}
 };
 
 struct RunOptions {
@@ -58,6 +63,7 @@ struct RunReport {
   int threads = 0, stepper_threads = 0, dem_states = 0;
   int peak_dem_states = 0;  ///< measured: the most DEM stages that were running at once
   double wall_seconds = 0;
+  std::string executor;  ///< for the summary's first line; empty: the local thread layout
   int count(NodeOutcome outcome) const;
   bool complete() const;  ///< every node ran or was cached
 };

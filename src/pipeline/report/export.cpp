@@ -87,7 +87,12 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
   fs::create_directories(dir);
   std::vector<char> have(campaign.nodes.size(), 0);
   for (std::size_t k = 0; k < campaign.nodes.size(); ++k) {
-    have[k] = store.exists() && store.lookup(campaign.nodes[k].key, campaign.nodes[k].label);
+    // Export only reads: a corrupt entry is reported as missing and left for run to replace.
+    const CacheStore::Check check =
+        store.exists() ? store.check(campaign.nodes[k].key) : CacheStore::Check{};
+    have[k] = check.state == CacheStore::State::valid;
+    if (check.state == CacheStore::State::corrupt)
+      store.warn(msg(check.problem, "; rerun the workflow to recompute ", campaign.nodes[k].label));
     if (!have[k]) report.missing.push_back(campaign.nodes[k].label);
   }
   CsvTable samples({"seed", "stress_Pa", "height_m", "packing_fraction", "coordination",

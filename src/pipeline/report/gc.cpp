@@ -32,13 +32,19 @@ GcReport collect_garbage(CacheStore& store, const std::vector<Campaign>& keep, b
     }
     ++r.entries_removed;
     r.bytes_freed += tree_bytes(store.entry_dir(key));
-    if (!dry_run) store.remove_entry(key);
+    if (!dry_run) {
+      store.remove_entry(key);
+      store.remove_lock_file(key);
+    }
   }
   for (const std::string& key : store.partial_keys()) {
     if (referenced.count(key)) continue;
     ++r.partials_removed;
     r.bytes_freed += tree_bytes(store.partial_dir(key));
-    if (!dry_run) store.remove_partial(key);
+    if (!dry_run) {
+      store.remove_partial(key);
+      store.remove_lock_file(key);
+    }
   }
   if (!dry_run) store.clean_tmp();
   return r;

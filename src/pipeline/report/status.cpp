@@ -31,19 +31,16 @@ int CampaignStatus::count(NodeState s) const {
   return n;
 }
 
-namespace {
-
 std::string describe_progress(const nlohmann::json& p) {
   if (!p.is_object()) return "checkpoint present";
   const std::string stage = p.value("stage", "");
+  char t[32];
+  std::snprintf(t, sizeof t, "%.6g", p.value("simulated_time", 0.0));
   if (stage == "sweep")
     return msg("checkpoint after ", p.value("steps_done", 0), "/", p.value("steps_total", 0),
-               " frequencies, t = ", p.value("simulated_time", 0.0), " s");
-  return msg("checkpoint in ", stage, ", t = ", p.value("simulated_time", 0.0), " s, step ",
-             p.value("step", 0));
+               " frequencies, t = ", t, " s");
+  return msg("checkpoint in ", stage, ", t = ", t, " s, step ", p.value("step", 0));
 }
-
-}  // namespace
 
 CampaignStatus campaign_status(const Campaign& c, const CacheStore& store) {
   CampaignStatus s;

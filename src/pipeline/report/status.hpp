@@ -27,6 +27,9 @@ struct CampaignStatus {
   int count(NodeState s) const;
 };
 
+/// A partial node's progress.json as a phrase: "checkpoint after 3/8 frequencies, t = ... s".
+std::string describe_progress(const nlohmann::json& progress);
+
 /// Reads the cache without changing it (a corrupt entry is reported, not removed).
 CampaignStatus campaign_status(const Campaign& c, const CacheStore& store);
 

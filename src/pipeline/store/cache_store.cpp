@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -13,6 +14,7 @@
 #include "io/hdf5/atomic_write.hpp"
 #include "pipeline/hash/canonical_json.hpp"
 #include "pipeline/hash/sha256.hpp"
+#include "pipeline/store/entry_lock.hpp"
 
 namespace gs::pipeline {
 
@@ -52,8 +54,8 @@ bool CacheStore::exists() const {
   return fs::is_directory(root_);
 }
 
-void CacheStore::create() const {
-  for (const char* sub : {"entries", "partial", "tmp"}) fs::create_directories(root_ + "/" + sub);
+void CacheStore::open(CacheAccess access) const {
+  prepare_cache_directory(root_, access, warn);
 }
 
 std::string CacheStore::entry_dir(const std::string& key) const {
@@ -123,7 +125,9 @@ bool CacheStore::lookup(const std::string& key, const std::string& label) {
 
 std::string CacheStore::temporary_name(const std::string& key) const {
   static std::atomic<long> counter{0};
-  return msg(root_, "/tmp/", key, ".", ::getpid(), ".", counter++);
+  char host[256] = {};
+  if (::gethostname(host, sizeof host - 1) != 0) std::strcpy(host, "host");
+  return msg(root_, "/tmp/", key, ".", host, ".", ::getpid(), ".", counter++);
 }
 
 std::string CacheStore::stage(const std::string& key) const {
@@ -184,9 +188,9 @@ std::vector<std::string> CacheStore::entry_keys() const {
   const fs::path entries = root_ + "/entries";
   if (!fs::is_directory(entries)) return keys;
   for (const auto& shard : fs::directory_iterator(entries))
-    if (shard.is_directory())
+    if (shard.is_directory() && !shard.is_symlink() && shard.path().filename().string().size() == 2)
       for (const auto& e : fs::directory_iterator(shard.path()))
-        if (e.is_directory() && is_key(e.path().filename().string()))
+        if (e.is_directory() && !e.is_symlink() && is_key(e.path().filename().string()))
           keys.push_back(e.path().filename().string());
   std::sort(keys.begin(), keys.end());
   return keys;
@@ -198,7 +202,7 @@ void CacheStore::remove_entry(const std::string& key) {
     verified_.erase(key);
   }
   const std::string dir = entry_dir(key);
-  if (!fs::exists(dir)) return;
+  if (!fs::exists(fs::symlink_status(dir))) return;
   // Out of entries/ first, in one rename, so that no half-deleted entry is ever visible.
   fs::create_directories(root_ + "/tmp");
   const std::string doomed = temporary_name(key) + ".removed";
@@ -212,7 +216,7 @@ std::vector<std::string> CacheStore::partial_keys() const {
   const fs::path partial = root_ + "/partial";
   if (!fs::is_directory(partial)) return keys;
   for (const auto& e : fs::directory_iterator(partial))
-    if (e.is_directory() && is_key(e.path().filename().string()))
+    if (e.is_directory() && !e.is_symlink() && is_key(e.path().filename().string()))
       keys.push_back(e.path().filename().string());
   std::sort(keys.begin(), keys.end());
   return keys;
@@ -223,11 +227,30 @@ void CacheStore::remove_partial(const std::string& key) const {
   fs::remove_all(partial_dir(key), ec);
 }
 
-void CacheStore::clean_tmp() const {
-  const fs::path tmp = root_ + "/tmp";
-  if (!fs::is_directory(tmp)) return;
+void CacheStore::remove_lock_file(const std::string& key) const {
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(tmp)) fs::remove_all(e.path(), ec);
+  fs::remove(root_ + "/locks/" + key, ec);
+}
+
+int CacheStore::clean_tmp() const {
+  const fs::path tmp = root_ + "/tmp";
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(tmp, ec))) return 0;
+  int removed = 0;
+  std::vector<fs::path> candidates;
+  for (const auto& e : fs::directory_iterator(tmp, ec)) {
+    const std::string name = e.path().filename().string();
+    // Only what stage() and remove_entry() make: <key>.<host>.<pid>.<n>[.removed]
+    if (name.size() > 65 && name[64] == '.' && is_key(name.substr(0, 64)))
+      candidates.push_back(e.path());
+  }
+  for (const fs::path& p : candidates) {
+    EntryLock lock(root_, p.filename().string().substr(0, 64));
+    if (!lock.try_lock("")) continue;  // its writer is alive
+    fs::remove_all(p, ec);
+    removed += !ec;
+  }
+  return removed;
 }
 
 }  // namespace gs::pipeline

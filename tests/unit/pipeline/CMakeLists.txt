@@ -10,6 +10,9 @@ grainsweep_add_test(NAME test_pipeline LABEL unit LIBS grainsweep_pipeline SOURC
   test_incremental.cpp
   test_resume.cpp
   test_gc.cpp
+  test_cache_ownership.cpp
+  test_node_command.cpp
+  test_slurm_coordinator.cpp
 )
 # The resume tests run the real binary as a child process.
 add_dependencies(test_pipeline grainsweep)

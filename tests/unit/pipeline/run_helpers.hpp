@@ -57,9 +57,10 @@ inline RunReport run_in_process(const nlohmann::json& doc, const std::string& ca
   return run_campaign(w, {cache, false}, options, recorder);
 }
 
-/// Starts the grainsweep binary with `args`; stdout and stderr go to `log`.
-inline pid_t spawn_grainsweep(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> all = {GS_GRAINSWEEP_BIN};
+/// Starts `program` with `args`; stdout and stderr go to `log`.
+inline pid_t spawn_program(const std::string& program, const std::vector<std::string>& args,
+                           const std::string& log) {
+  std::vector<std::string> all = {program};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : all) argv.push_back(a.data());
@@ -83,8 +84,19 @@ inline int wait_child(pid_t pid) {
   return -1;
 }
 
+/// Starts the grainsweep binary with `args`; stdout and stderr go to `log`.
+inline pid_t spawn_grainsweep(const std::vector<std::string>& args, const std::string& log) {
+  return spawn_program(GS_GRAINSWEEP_BIN, args, log);
+}
+
 inline int run_grainsweep(const std::vector<std::string>& args, const std::string& log) {
   const pid_t pid = spawn_grainsweep(args, log);
+  return pid > 0 ? wait_child(pid) : -1;
+}
+
+inline int run_program(const std::string& program, const std::vector<std::string>& args,
+                       const std::string& log) {
+  const pid_t pid = spawn_program(program, args, log);
   return pid > 0 ? wait_child(pid) : -1;
 }
 
@@ -96,6 +108,17 @@ inline bool wait_until(pid_t pid, const std::function<bool()>& ready, double tim
     if (ready()) return true;
     int status;
     if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+/// Polls `ready` every 2 ms for up to `timeout_s`; true if it held.
+inline bool wait_for(const std::function<bool()>& ready, double timeout_s = 30) {
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() <
+         timeout_s) {
+    if (ready()) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return false;

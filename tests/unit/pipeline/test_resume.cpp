@@ -111,19 +111,35 @@ TEST_F(Resume, InvalidWorkflowWritesNothing) {
   EXPECT_NE(log.find("samples.stresses[1]"), std::string::npos) << log;
 }
 
-TEST_F(Resume, SecondProcessOnTheSameCacheFailsClearly) {
-  const std::string cache = dir_ + "/shared";
-  const pid_t pid = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_);
-  ASSERT_GT(pid, 0);
-  ASSERT_TRUE(test::wait_until(pid, [&] {
-    return fs::exists(cache + "/lock") && !test::read_file(cache + "/lock").empty();
-  }));
-  const std::string second = dir_ + "/second.txt";
-  EXPECT_EQ(test::run_grainsweep({"run", workflow_, "--cache", cache}, second), 2);
-  EXPECT_NE(test::read_file(second).find("is in use by grainsweep run (pid"), std::string::npos)
-      << test::read_file(second);
-  ::kill(pid, SIGKILL);
-  test::wait_child(pid);
+TEST_F(Resume, TwoRunsShareACacheAndComputeEachNodeOnce) {
+  const std::string reference = reference_export();
+  const std::string cache = dir_ + "/shared", first = dir_ + "/first.txt",
+                    second = dir_ + "/second.txt";
+  const pid_t a = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-j", "1"}, first);
+  ASSERT_GT(a, 0);
+  ASSERT_TRUE(test::wait_until(a, [&] { return fs::exists(cache + "/locks"); }));
+  const pid_t b = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-j", "1"}, second);
+  ASSERT_GT(b, 0);
+  // gc needs the cache to itself: it refuses while the runs share it.
+  const std::string gc_log = dir_ + "/gc.txt";
+  EXPECT_EQ(test::run_grainsweep({"gc", workflow_, "--cache", cache}, gc_log), 2);
+  EXPECT_NE(test::read_file(gc_log).find("is in use by"), std::string::npos)
+      << test::read_file(gc_log);
+  EXPECT_EQ(test::wait_child(a), 0) << test::read_file(first);
+  EXPECT_EQ(test::wait_child(b), 0) << test::read_file(second);
+  // Every node was computed by exactly one of the two runs.
+  const std::string logs = test::read_file(first) + test::read_file(second);
+  const Campaign c = expand(load_workflow(workflow_));
+  for (const NodeSpec& n : c.nodes) {
+    int done = 0;
+    for (std::size_t at = logs.find("[done  ] " + n.label + " "); at != std::string::npos;
+         at = logs.find("[done  ] " + n.label + " ", at + 1))
+      ++done;
+    EXPECT_EQ(done, 1) << n.label << "\n" << logs;
+  }
+  const std::string out = dir_ + "/shared-export";
+  EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
+  expect_same_exports(reference, out);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // The cache store: atomic entries, checksums verified on read, corrupt entries refused, locks.
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +14,8 @@
 #include "pipeline/store/artifact.hpp"
 #include "pipeline/store/cache_lock.hpp"
 #include "pipeline/store/cache_store.hpp"
+#include "pipeline/store/entry_lock.hpp"
+#include "run_helpers.hpp"
 #include "tiny_workflow.hpp"
 
 namespace gs::pipeline {
@@ -40,7 +45,7 @@ class Store : public ::testing::Test {
   void SetUp() override {
     dir_ = test::fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
     store_ = std::make_unique<CacheStore>(dir_ + "/cache");
-    store_->create();
+    store_->open(CacheAccess::write);
     store_->warn = [this](const std::string& w) { warnings_.push_back(w); };
   }
   /// A new store object: forgets what the first one verified.
@@ -114,16 +119,22 @@ TEST_F(Store, EditedManifestOrMissingFileIsCorrupt) {
 
 TEST_F(Store, SecondExclusiveLockFailsWithAClearMessage) {
   const std::string cache = dir_ + "/cache";
-  CacheLock first(cache, CacheLock::Mode::exclusive, false, "run");
+  CacheLock first(cache, CacheLock::Mode::exclusive, false, "gc");
   try {
-    CacheLock second(cache, CacheLock::Mode::exclusive, false, "run");
+    CacheLock second(cache, CacheLock::Mode::exclusive, false, "gc");
     FAIL() << "two exclusive locks";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("in use by grainsweep run (pid"), std::string::npos) << m;
+    EXPECT_NE(m.find("in use by"), std::string::npos) << m;
     EXPECT_NE(m.find("--wait"), std::string::npos) << m;
   }
-  EXPECT_THROW(CacheLock(cache, CacheLock::Mode::shared, false, "export"), InputError);
+  try {
+    CacheLock shared(cache, CacheLock::Mode::shared, false, "run");
+    FAIL() << "a shared lock beside an exclusive one";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("in use by grainsweep gc (pid"), std::string::npos) << m;
+  }
 }
 
 TEST_F(Store, SharedLocksCoexist) {
@@ -137,8 +148,57 @@ TEST_F(Store, LeftoverStagingIsNeverAnEntry) {
   write_artifact_file(staging + "/" + kDataFile, sample_artifact());
   // A process killed here leaves only tmp/: the key is still missing, and clean_tmp removes it.
   EXPECT_EQ(store_->check(kKey).state, CacheStore::State::missing);
-  store_->clean_tmp();
+  EXPECT_EQ(store_->clean_tmp(), 1);
   EXPECT_TRUE(fs::is_empty(dir_ + "/cache/tmp"));
+}
+
+TEST_F(Store, StagingOfALiveWriterAndForeignFilesInTmpStay) {
+  // A writer holds its key's entry lock while it stages: clean_tmp (another run starting on the
+  // same cache) must leave its directory alone, and anything not named like a staging dir.
+  EntryLock writer(dir_ + "/cache", kKey);
+  ASSERT_TRUE(writer.try_lock("test writer"));
+  const std::string staging = store_->stage(kKey);
+  std::ofstream(dir_ + "/cache/tmp/notes.txt") << "not the cache's\n";
+  EXPECT_EQ(store_->clean_tmp(), 0);
+  EXPECT_TRUE(fs::exists(staging));
+  EXPECT_TRUE(fs::exists(dir_ + "/cache/tmp/notes.txt"));
+}
+
+TEST_F(Store, EntryLockExcludesOtherHoldersAndNamesTheHolder) {
+  const std::string cache = dir_ + "/cache";
+  EntryLock a(cache, kKey);
+  ASSERT_TRUE(a.try_lock("grainsweep node (pid 1 on h) computing x"));
+  EntryLock b(cache, kKey);  // same process: refused by the registry, without a second fd
+  EXPECT_FALSE(b.try_lock("b"));
+  EXPECT_EQ(b.holder(), "this process");
+  std::string holder;
+  EXPECT_TRUE(entry_busy(cache, kKey, &holder));
+  // Another process (its own open file description) is refused and reads the holder's line.
+  const pid_t child = ::fork();
+  if (child == 0) {
+    FileLock c(cache + "/locks/" + kKey, false);
+    const bool taken = c.try_lock(FileLock::Mode::exclusive);
+    const bool named = c.holder().find("computing x") != std::string::npos;
+    ::_exit(!taken && named ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
+
+TEST_F(Store, EntryLockIsReleasedWhenItsHolderDies) {
+  const std::string cache = dir_ + "/cache";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    EntryLock c(cache, kKey);
+    (void)c.try_lock("doomed");
+    ::pause();
+    ::_exit(0);
+  }
+  ASSERT_TRUE(test::wait_for([&] { return entry_busy(cache, kKey, nullptr); }));
+  ::kill(child, SIGKILL);
+  ::waitpid(child, nullptr, 0);
+  EXPECT_FALSE(entry_busy(cache, kKey, nullptr));
 }
 
 }  // namespace
