@@ -5,6 +5,10 @@ set -euo pipefail
 packages=(cmake g++ make libtbb-dev libeigen3-dev libhdf5-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev)
 if [ "${GRAINSWEEP_WITH_LIGGGHTS:-0}" = 1 ]; then packages+=(liggghts openmpi-bin); fi
+# A one-machine Slurm for the cluster test (scripts/local-slurm.sh starts it by hand, with its
+# own configuration). Not by default: on a machine that runs systemd, the packages enable their
+# daemons.
+if [ "${GRAINSWEEP_WITH_SLURM:-0}" = 1 ]; then packages+=(slurmctld slurmd slurm-client munge); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

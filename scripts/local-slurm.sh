@@ -68,7 +68,7 @@ SlurmdUser=$user
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 AuthType=auth/munge
-AuthInfo=socket=$dir/munge/munge.socket
+AuthInfo=socket=$dir/run/munge.socket
 CredType=cred/munge
 StateSaveLocation=$dir/state
 SlurmdSpoolDir=$dir/spool
@@ -107,7 +107,7 @@ start_munge() {
   chmod 0600 "$dir/munge/munge.key"
   local force=()
   [ "$(id -u)" -ne 0 ] || force=(--force)  # munged refuses root without it
-  munged "${force[@]}" --key-file="$dir/munge/munge.key" --socket="$dir/munge/munge.socket" \
+  munged "${force[@]}" --key-file="$dir/munge/munge.key" --socket="$dir/run/munge.socket" \
     --pid-file="$dir/run/munged.pid" --log-file="$dir/log/munged.log" \
     --seed-file="$dir/munge/munged.seed" ||
     die "munged did not start (see $dir/log/munged.log)"
@@ -134,6 +134,7 @@ start() {
   fi
   mkdir -p "$dir"/{etc,munge,state,spool,log,run}
   chmod 0700 "$dir/munge"
+  chmod 0755 "$dir" "$dir/run"  # munged wants its socket folder open to all
   [ -f "$conf" ] || write_config
   start_munge
   export SLURM_CONF=$conf

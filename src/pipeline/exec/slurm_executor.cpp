@@ -130,7 +130,7 @@ class Coordinator {
  private:
   bool interrupted() const { return opt_.interrupt && opt_.interrupt->load(); }
 
-  /// "jobs 11, 13: 2 runs, 9.0s in jobs, 14.2s from submission to end".
+  /// "jobs 11, 13: 2 runs, 9.0s in jobs, 14.2s from submission to end (5.2s waiting)".
   std::string job_note(const Track& t) const {
     int runs = 0;
     double in_jobs = 0, last_end = 0;
@@ -144,8 +144,11 @@ class Coordinator {
     if (runs > 0) {
       note +=
           msg(": ", runs, runs > 1 ? " runs, " : " run, ", format_duration(in_jobs), " in jobs");
-      if (t.first_submitted > 0 && last_end >= t.first_submitted)
-        note += msg(", ", format_duration(last_end - t.first_submitted), " from submission to end");
+      if (t.first_submitted > 0 && last_end >= t.first_submitted) {
+        const double total = last_end - t.first_submitted;
+        note += msg(", ", format_duration(total), " from submission to end (",
+                    format_duration(std::max(0.0, total - in_jobs)), " waiting)");
+      }
     }
     return note;
   }

@@ -1,5 +1,6 @@
 #include "pipeline/report/status.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -44,6 +45,7 @@ std::string describe_progress(const nlohmann::json& p) {
 
 CampaignStatus campaign_status(const Campaign& c, const CacheStore& store) {
   CampaignStatus s;
+  std::vector<std::int64_t> chain(c.nodes.size(), 0);  // nodes come after their inputs
   for (const NodeSpec& node : c.nodes) {
     NodeStatus st;
     const CacheStore::Check check = store.exists() ? store.check(node.key) : CacheStore::Check{};
@@ -64,6 +66,10 @@ CampaignStatus campaign_status(const Campaign& c, const CacheStore& store) {
     }
     if (node.kind == StageKind::sweep)
       s.stored_values += sweep_stored_values(params::sweep_from_json(node.params));
+    std::int64_t& longest = chain[s.nodes.size()];
+    for (std::size_t in : node.inputs) longest = std::max(longest, chain[in]);
+    if (st.state != NodeState::cached) longest += node.estimated_steps * node.beads;
+    s.remaining_chain_bead_steps = std::max(s.remaining_chain_bead_steps, longest);
     s.nodes.push_back(st);
   }
   return s;
@@ -101,6 +107,12 @@ void print_status(std::FILE* out, const Campaign& c, const CampaignStatus& s, do
                format_count(s.total_steps).c_str(), format_count(s.total_bead_steps).c_str(),
                hours(core_seconds).c_str(), format_duration(core_seconds / threads).c_str(),
                threads, rate, format_count(s.remaining_steps).c_str(), hours(remaining).c_str());
+  const double chain = double(s.remaining_chain_bead_steps) / rate;
+  std::fprintf(out,
+               "wall time still to run on %d threads, or %d cluster jobs of one CPU: about %s; "
+               "no number of them does it faster than the longest chain of nodes, %s\n",
+               threads, threads, format_duration(std::max(remaining / threads, chain)).c_str(),
+               format_duration(chain).c_str());
 }
 
 }  // namespace gs::pipeline

@@ -23,6 +23,9 @@ struct CampaignStatus {
   std::vector<NodeStatus> nodes;
   std::int64_t total_steps = 0, total_bead_steps = 0;
   std::int64_t remaining_steps = 0, remaining_bead_steps = 0;
+  /// The costliest chain of nodes still to run (each waits for its inputs): no number of
+  /// threads or cluster jobs finishes the campaign faster than this many bead-steps take.
+  std::int64_t remaining_chain_bead_steps = 0;
   std::int64_t stored_values = 0;  ///< doubles the sweeps will keep in the cache
   int count(NodeState s) const;
 };
