@@ -139,17 +139,12 @@ void add_node_command(CLI::App& app) {
 
 #else
 
+#include "cli/pipeline_unavailable.hpp"
+
 namespace gs::cli {
 
 void add_node_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("node", "Compute one node of a campaign (not in this build)");
-  cmd->allow_extras();
-  cmd->callback([] {
-    std::fprintf(stderr,
-                 "grainsweep: this build has no workflow engine (configured with "
-                 "GRAINSWEEP_WITH_ANALYSIS=OFF)\n");
-    std::exit(1);
-  });
+  add_unavailable_command(app, "node", "Compute one node of a campaign (not in this build)");
 }
 
 }  // namespace gs::cli

@@ -85,7 +85,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--stepper-threads", opt->stepper_threads,
                   "Threads per DEM stepper (default 1: run independent DEM nodes side by side)")
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
+  cmd->add_flag("--wait", opt->wait, "Wait while gc holds the cache (other runs share it)");
   cmd->add_flag("--quiet,-q", opt->quiet, "Print only failures and the summary");
   cmd->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
       ->capture_default_str();
@@ -101,17 +101,12 @@ void add_run_command(CLI::App& app) {
 
 #else
 
+#include "cli/pipeline_unavailable.hpp"
+
 namespace gs::cli {
 
 void add_run_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("run", "Run a campaign (not in this build)");
-  cmd->allow_extras();
-  cmd->callback([] {
-    std::fprintf(stderr,
-                 "grainsweep: this build has no workflow engine (configured with "
-                 "GRAINSWEEP_WITH_ANALYSIS=OFF)\n");
-    std::exit(1);
-  });
+  add_unavailable_command(app, "run", "Run a campaign (not in this build)");
 }
 
 }  // namespace gs::cli

@@ -113,7 +113,7 @@ void add_workflow_commands(CLI::App& app) {
   e->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)");
   e->add_option("--to", opt->to, "Target directory")->required();
   e->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
-  e->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
+  e->add_flag("--wait", opt->wait, "Wait while gc holds the cache");
   e->callback([opt] {
     const int code = export_results(*opt);
     std::fflush(stdout);
@@ -125,7 +125,7 @@ void add_workflow_commands(CLI::App& app) {
   g->add_option("workflows", opt->workflows, "Workflows whose entries are kept")->required();
   g->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
   g->add_flag("--dry-run", opt->dry_run, "Only report what would be removed");
-  g->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
+  g->add_flag("--wait", opt->wait, "Wait until no run, node or export uses the cache");
   g->callback([opt] { gc(*opt); });
 }
 

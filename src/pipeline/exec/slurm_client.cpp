@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <set>
 #include <sstream>
@@ -38,6 +39,9 @@ long to_number(const std::string& part, const std::string& text) {
 }  // namespace
 
 long parse_slurm_time(const std::string& text) {
+  std::string upper = text;
+  for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
+  if (upper == "UNLIMITED" || upper == "INFINITE") return 0;
   std::string rest = text;
   long days = 0;
   const bool has_days = rest.find('-') != std::string::npos;

@@ -21,8 +21,8 @@ struct SlurmSettings {
   double poll_seconds = 30;        ///< between two looks at squeue and the cache
 };
 
-/// Seconds in a Slurm time limit ("90", "1:30", "2:00:00", "1-12", "1-12:00", "1-12:00:00");
-/// throws gs::InputError naming --time for anything else.
+/// Seconds in a Slurm time limit ("90", "1:30", "2:00:00", "1-12", "1-12:00", "1-12:00:00"), 0
+/// for "UNLIMITED" or "INFINITE"; throws gs::InputError naming --time for anything else.
 long parse_slurm_time(const std::string& text);
 
 /// Seconds before the time limit at which a job is warned (sbatch --signal=B:USR1@margin): half

@@ -3,6 +3,7 @@
 // of the grainsweep binary (for kill and signal tests).
 
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -137,6 +138,18 @@ inline std::set<std::string> files_under(const std::string& dir) {
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
     if (e.is_regular_file()) out.insert(std::filesystem::relative(e.path(), dir).string());
   return out;
+}
+
+/// Two export folders hold the same files with the same bytes (HDF5 snapshots aside: they carry
+/// creation times).
+inline void expect_same_exports(const std::string& a, const std::string& b) {
+  const auto files = files_under(a);
+  EXPECT_EQ(files, files_under(b));
+  EXPECT_GT(files.size(), 10u);
+  for (const std::string& f : files) {
+    if (f.find("snapshot") != std::string::npos) continue;
+    EXPECT_EQ(read_file(a + "/" + f), read_file(b + "/" + f)) << f;
+  }
 }
 
 }  // namespace gs::pipeline::test

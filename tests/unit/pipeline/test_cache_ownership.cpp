@@ -24,11 +24,8 @@ class Ownership : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    nlohmann::json doc = test::tiny_workflow();
-    doc["samples"]["stresses"] = {1e5};
-    doc["cycles"]["enabled"] = false;
+    nlohmann::json doc = test::one_stress_workflow(3);
     doc["sweeps"][0]["amplitudes"] = {2e-7};
-    doc["sweeps"][0]["frequencies"]["count"] = 3;
     workflow_ = test::write_json(dir_ + "/tiny.json", doc);
   }
 

@@ -19,11 +19,8 @@ class NodeCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    nlohmann::json doc = test::tiny_workflow();
-    doc["samples"]["stresses"] = {1e5};
-    doc["cycles"]["enabled"] = false;
+    nlohmann::json doc = test::one_stress_workflow(8);
     doc["sweeps"][0]["amplitudes"] = {2e-7};
-    doc["sweeps"][0]["frequencies"]["count"] = 8;
     doc["sweeps"][0]["periods"] = 30;
     workflow_ = test::write_json(dir_ + "/tiny.json", doc);
     campaign_ = expand(parse_workflow(doc));
@@ -82,12 +79,7 @@ TEST_F(NodeCommand, ComputesOneNodeWithClearExitCodesAndResumesBitwise) {
   const std::string a = dir_ + "/export-a", b = dir_ + "/export-b";
   ASSERT_EQ(test::run_grainsweep({"export", workflow_, "--cache", reference, "--to", a}, log_), 0);
   ASSERT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", b}, log_), 0);
-  const auto files = test::files_under(a);
-  EXPECT_EQ(files, test::files_under(b));
-  for (const std::string& f : files)
-    if (f.find("snapshot") == std::string::npos) {
-      EXPECT_EQ(test::read_file(a + "/" + f), test::read_file(b + "/" + f)) << f;
-    }
+  test::expect_same_exports(a, b);
 }
 
 TEST_F(NodeCommand, ExportKeepsACorruptEntryAndReadsAReadOnlyCache) {

@@ -44,15 +44,6 @@ class Resume : public ::testing::Test {
     EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
     return out;
   }
-  void expect_same_exports(const std::string& a, const std::string& b) {
-    const auto files = test::files_under(a);
-    EXPECT_EQ(files, test::files_under(b));
-    EXPECT_GT(files.size(), 10u);
-    for (const std::string& f : files) {
-      if (f.find("snapshot") != std::string::npos) continue;  // HDF5 files carry timestamps
-      EXPECT_EQ(test::read_file(a + "/" + f), test::read_file(b + "/" + f)) << f;
-    }
-  }
   std::string dir_, workflow_, log_;
 };
 
@@ -79,7 +70,7 @@ TEST_F(Resume, KilledMidSweepResumesBitwise) {
       << test::read_file(resumed_log);
   const std::string out = dir_ + "/killed-export";
   EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
-  expect_same_exports(reference, out);
+  test::expect_same_exports(reference, out);
 }
 
 TEST_F(Resume, InterruptStopsCleanlyAndResumesBitwise) {
@@ -97,7 +88,7 @@ TEST_F(Resume, InterruptStopsCleanlyAndResumesBitwise) {
   EXPECT_EQ(test::run_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_), 0);
   const std::string out = dir_ + "/interrupted-export";
   EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
-  expect_same_exports(reference, out);
+  test::expect_same_exports(reference, out);
 }
 
 TEST_F(Resume, InvalidWorkflowWritesNothing) {
@@ -139,7 +130,7 @@ TEST_F(Resume, TwoRunsShareACacheAndComputeEachNodeOnce) {
   }
   const std::string out = dir_ + "/shared-export";
   EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
-  expect_same_exports(reference, out);
+  test::expect_same_exports(reference, out);
 }
 
 }  // namespace

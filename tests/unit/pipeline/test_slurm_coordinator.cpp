@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "pipeline/exec/slurm_client.hpp"
 #include "run_helpers.hpp"
 #include "tiny_workflow.hpp"
 
@@ -26,10 +27,7 @@ class SlurmCoordinator : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    nlohmann::json doc = test::tiny_workflow();
-    doc["samples"]["stresses"] = {1e5};
-    doc["cycles"]["enabled"] = false;
-    doc["sweeps"][0]["frequencies"]["count"] = 4;
+    nlohmann::json doc = test::one_stress_workflow(4);
     // A second sweep group on its own: it does not depend on the first one's sweeps.
     doc["sweeps"].push_back(doc["sweeps"][0]);
     doc["sweeps"][1]["name"] = "other";
@@ -93,12 +91,7 @@ TEST_F(SlurmCoordinator, RunsTheCampaignAsJobsWithTheLocalResults) {
   const std::string a = dir_ + "/export-local", b = dir_ + "/export-slurm";
   ASSERT_EQ(test::run_grainsweep({"export", workflow_, "--cache", reference, "--to", a}, plain), 0);
   ASSERT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", b}, plain), 0);
-  const auto files = test::files_under(a);
-  EXPECT_EQ(files, test::files_under(b));
-  for (const std::string& f : files)
-    if (f.find("snapshot") == std::string::npos) {
-      EXPECT_EQ(test::read_file(a + "/" + f), test::read_file(b + "/" + f)) << f;
-    }
+  test::expect_same_exports(a, b);
   // Run again: everything is cached, nothing is submitted.
   const std::string again = dir_ + "/again.txt";
   ASSERT_EQ(test::run_grainsweep(coordinator(cache), again), 0) << test::read_file(again);
@@ -154,11 +147,8 @@ TEST_F(SlurmCoordinator, ARestartedCoordinatorLeavesRunningJobsAlone) {
 }
 
 TEST_F(SlurmCoordinator, ACancelledJobIsResubmittedAndResumes) {
-  nlohmann::json doc = test::tiny_workflow();
-  doc["samples"]["stresses"] = {1e5};
-  doc["cycles"]["enabled"] = false;
+  nlohmann::json doc = test::one_stress_workflow(12);
   doc["sweeps"][0]["amplitudes"] = {2e-7};
-  doc["sweeps"][0]["frequencies"]["count"] = 12;
   doc["sweeps"][0]["periods"] = 40;
   workflow_ = test::write_json(dir_ + "/long.json", doc);
   campaign_ = expand(parse_workflow(doc));
@@ -183,6 +173,23 @@ TEST_F(SlurmCoordinator, ACancelledJobIsResubmittedAndResumes) {
   EXPECT_NE(out.find("[resub ] " + sweep.label), std::string::npos) << out;
   EXPECT_NE(out.find("[done  ] " + sweep.label), std::string::npos) << out;
   EXPECT_NE(out.find("(resumed)"), std::string::npos) << out;
+}
+
+TEST(SlurmTime, ParsesSlurmsFormatsAndRefusesOthers) {
+  EXPECT_EQ(parse_slurm_time("90"), 5400);
+  EXPECT_EQ(parse_slurm_time("1:30"), 90);
+  EXPECT_EQ(parse_slurm_time("2:00:00"), 7200);
+  EXPECT_EQ(parse_slurm_time("1-12"), 129600);
+  EXPECT_EQ(parse_slurm_time("1-12:30"), 131400);
+  EXPECT_EQ(parse_slurm_time("1-0:0:10"), 86410);
+  EXPECT_EQ(parse_slurm_time("UNLIMITED"), 0);
+  for (const char* bad : {"", "abc", "1:2:3:4", "0:30", "-5", "1:", "1--2"})
+    EXPECT_THROW(parse_slurm_time(bad), InputError) << bad;
+  // Half of a short limit, a tenth of a longer one between one and five minutes.
+  EXPECT_EQ(warning_margin(60), 30);
+  EXPECT_EQ(warning_margin(120), 60);
+  EXPECT_EQ(warning_margin(1200), 120);
+  EXPECT_EQ(warning_margin(86400), 300);
 }
 
 }  // namespace

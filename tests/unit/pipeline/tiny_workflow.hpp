@@ -36,6 +36,15 @@ inline nlohmann::json tiny_workflow() {
   })");
 }
 
+/// The tiny campaign at one stress, without cycles, with `frequencies` per sweep.
+inline nlohmann::json one_stress_workflow(int frequencies) {
+  nlohmann::json doc = tiny_workflow();
+  doc["samples"]["stresses"] = {1e5};
+  doc["cycles"]["enabled"] = false;
+  doc["sweeps"][0]["frequencies"]["count"] = frequencies;
+  return doc;
+}
+
 /// A fresh, empty directory under the build tree (removed first if it exists).
 inline std::string fresh_dir(const std::string& name) {
   const std::string dir = std::string(GS_BINARY_DIR) + "/test-output/pipeline/" + name;
