@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -173,6 +174,25 @@ TEST_F(SlurmCoordinator, ACancelledJobIsResubmittedAndResumes) {
   EXPECT_NE(out.find("[resub ] " + sweep.label), std::string::npos) << out;
   EXPECT_NE(out.find("[done  ] " + sweep.label), std::string::npos) << out;
   EXPECT_NE(out.find("(resumed)"), std::string::npos) << out;
+}
+
+TEST_F(SlurmCoordinator, MaxJobsBoundsTheJobsAtOnce) {
+  const std::string cache = dir_ + "/cache", log = dir_ + "/coordinator.txt";
+  std::vector<std::string> args = coordinator(cache);
+  args.insert(args.end(), {"--max-jobs", "1"});
+  ASSERT_EQ(test::run_grainsweep(args, log), 0) << test::read_file(log);
+  // The job records' run times never overlap: one job at a time.
+  std::vector<std::pair<double, double>> runs;
+  for (const auto& e : fs::directory_iterator(cache + "/slurm/exits"))
+    if (e.path().filename().string().find(".r0.json") != std::string::npos) {
+      const auto j = nlohmann::json::parse(test::read_file(e.path().string()));
+      runs.emplace_back(j.at("start").get<double>(), j.at("end").get<double>());
+    }
+  std::sort(runs.begin(), runs.end());
+  ASSERT_EQ(runs.size(), 4u);  // preparation and three sweeps
+  for (std::size_t k = 1; k < runs.size(); ++k)
+    EXPECT_GE(runs[k].first, runs[k - 1].second) << "jobs " << k - 1 << " and " << k << " overlap";
+  EXPECT_NE(test::read_file(log).find("at most 1 at once"), std::string::npos);
 }
 
 TEST(SlurmTime, ParsesSlurmsFormatsAndRefusesOthers) {
