@@ -256,7 +256,7 @@ class Coordinator {
     finish(k, Phase::done, t.ours || !t.jobs.empty() ? NodeOutcome::ran : NodeOutcome::cached);
   }
 
-  /// A job stopped at a checkpoint; true when the node is stuck (and now failed).
+  /// A job stopped at a checkpoint; true when the node is stuck (it is then reported failed).
   bool stalled(std::size_t k, const std::string& why) {
     Track& t = tracks_[k];
     const std::string now = progress_text(k);
