@@ -7,6 +7,7 @@
 
 #include "cli/bench_command.hpp"
 #include "cli/import_command.hpp"
+#include "cli/node_command.hpp"
 #include "cli/protocol_command.hpp"
 #include "cli/report_command.hpp"
 #include "cli/run_command.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   gs::cli::add_import_command(app);
   gs::cli::add_protocol_command(app);
   gs::cli::add_run_command(app);
+  gs::cli::add_node_command(app);
   gs::cli::add_workflow_commands(app);
   gs::cli::add_report_command(app);
   try {

@@ -1,5 +1,6 @@
 #include "pipeline/report/status.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -31,22 +32,20 @@ int CampaignStatus::count(NodeState s) const {
   return n;
 }
 
-namespace {
-
 std::string describe_progress(const nlohmann::json& p) {
   if (!p.is_object()) return "checkpoint present";
   const std::string stage = p.value("stage", "");
+  char t[32];
+  std::snprintf(t, sizeof t, "%.6g", p.value("simulated_time", 0.0));
   if (stage == "sweep")
     return msg("checkpoint after ", p.value("steps_done", 0), "/", p.value("steps_total", 0),
-               " frequencies, t = ", p.value("simulated_time", 0.0), " s");
-  return msg("checkpoint in ", stage, ", t = ", p.value("simulated_time", 0.0), " s, step ",
-             p.value("step", 0));
+               " frequencies, t = ", t, " s");
+  return msg("checkpoint in ", stage, ", t = ", t, " s, step ", p.value("step", 0));
 }
-
-}  // namespace
 
 CampaignStatus campaign_status(const Campaign& c, const CacheStore& store) {
   CampaignStatus s;
+  std::vector<std::int64_t> chain(c.nodes.size(), 0);  // nodes come after their inputs
   for (const NodeSpec& node : c.nodes) {
     NodeStatus st;
     const CacheStore::Check check = store.exists() ? store.check(node.key) : CacheStore::Check{};
@@ -67,6 +66,10 @@ CampaignStatus campaign_status(const Campaign& c, const CacheStore& store) {
     }
     if (node.kind == StageKind::sweep)
       s.stored_values += sweep_stored_values(params::sweep_from_json(node.params));
+    std::int64_t& longest = chain[s.nodes.size()];
+    for (std::size_t in : node.inputs) longest = std::max(longest, chain[in]);
+    if (st.state != NodeState::cached) longest += node.estimated_steps * node.beads;
+    s.remaining_chain_bead_steps = std::max(s.remaining_chain_bead_steps, longest);
     s.nodes.push_back(st);
   }
   return s;
@@ -104,6 +107,12 @@ void print_status(std::FILE* out, const Campaign& c, const CampaignStatus& s, do
                format_count(s.total_steps).c_str(), format_count(s.total_bead_steps).c_str(),
                hours(core_seconds).c_str(), format_duration(core_seconds / threads).c_str(),
                threads, rate, format_count(s.remaining_steps).c_str(), hours(remaining).c_str());
+  const double chain = double(s.remaining_chain_bead_steps) / rate;
+  std::fprintf(out,
+               "wall time still to run on %d threads, or %d cluster jobs of one CPU: about %s; "
+               "no number of them does it faster than the longest chain of nodes, %s\n",
+               threads, threads, format_duration(std::max(remaining / threads, chain)).c_str(),
+               format_duration(chain).c_str());
 }
 
 }  // namespace gs::pipeline
