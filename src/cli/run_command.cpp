@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "cli/option_checks.hpp"
+#include "cli/slurm_options.hpp"
 #include "cli/stop_signals.hpp"
 #include "core/error.hpp"
 #include "pipeline/campaign_run.hpp"
@@ -29,6 +30,7 @@ struct RunOptionsCli {
   bool wait = false;
   bool quiet = false;
   double interval = 5.0;
+  ExecutorChoice executor;
 };
 
 /// Forwards to the console and remembers which nodes are running, and since when they last
@@ -98,15 +100,24 @@ int run(const RunOptionsCli& o) {
     // First SIGINT or SIGTERM: stop at the next step boundary after a checkpoint. Second: the
     // signal's default action.
     StopOnSignals stop([&observer] { return observer.describe(); });
-    pipeline::RunOptions options;
-    options.threads = o.threads;
-    options.stepper_threads = o.stepper_threads;
-    options.interrupt = stop.flag();
-    report = pipeline::run_campaign(w, {o.cache, o.wait}, options, observer);
+    if (o.executor.executor == "slurm") {
+      pipeline::SlurmRunOptions slurm = slurm_run_options(o.executor, o.workflow);
+      slurm.interrupt = stop.flag();
+      report = pipeline::run_campaign_on_slurm(w, {o.cache, o.wait}, slurm, observer);
+    } else {
+      pipeline::RunOptions options;
+      options.threads = o.threads;
+      options.stepper_threads = o.stepper_threads;
+      options.interrupt = stop.flag();
+      report = pipeline::run_campaign(w, {o.cache, o.wait}, options, observer);
+    }
     signal_exit = stop.exit_code();
   }
   if (signal_exit != 0)
-    std::printf("\ninterrupted: rerun the same command to resume from the checkpoints\n");
+    std::printf("\ninterrupted: rerun the same command to resume from the checkpoints%s\n",
+                o.executor.executor == "slurm"
+                    ? " (jobs still queued or running are left alone and picked up)"
+                    : "");
   pipeline::print_run_summary(stdout, w.campaign, report);
   if (signal_exit != 0) return signal_exit;
   return report.complete() ? 0 : 1;
@@ -130,11 +141,12 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--stepper-threads", opt->stepper_threads,
                   "Threads per DEM stepper (default 1: run independent DEM nodes side by side)")
       ->check(thread_count());
-  cmd->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
+  cmd->add_flag("--wait", opt->wait, "Wait while gc holds the cache (other runs share it)");
   cmd->add_flag("--quiet,-q", opt->quiet, "Print only failures and the summary");
   cmd->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
       ->capture_default_str()
       ->check(positive_real("an interval", "s", 1e6));
+  add_executor_options(cmd, opt->executor);
   cmd->callback([opt] {
     const int code = run(*opt);
     std::fflush(stdout);
@@ -146,17 +158,12 @@ void add_run_command(CLI::App& app) {
 
 #else
 
+#include "cli/pipeline_unavailable.hpp"
+
 namespace gs::cli {
 
 void add_run_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("run", "Run a campaign (not in this build)");
-  cmd->allow_extras();
-  cmd->callback([] {
-    std::fprintf(stderr,
-                 "grainsweep: this build has no workflow engine (configured with "
-                 "GRAINSWEEP_WITH_ANALYSIS=OFF)\n");
-    std::exit(1);
-  });
+  add_unavailable_command(app, "run", "Run a campaign (not in this build)");
 }
 
 }  // namespace gs::cli

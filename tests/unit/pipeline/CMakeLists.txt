@@ -12,6 +12,12 @@ grainsweep_add_test(NAME test_pipeline LABEL unit LIBS grainsweep_pipeline SOURC
   test_gc.cpp
   test_doc_examples.cpp
   test_signals.cpp
+  test_confinement.cpp
+  test_export.cpp
+  test_report.cpp
+  test_cache_ownership.cpp
+  test_node_command.cpp
+  test_slurm_coordinator.cpp
 )
 # The resume tests run the real binary as a child process.
 add_dependencies(test_pipeline grainsweep)

@@ -31,15 +31,6 @@ class Resume : public ::testing::Test {
     EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
     return out;
   }
-  void expect_same_exports(const std::string& a, const std::string& b) {
-    const auto files = test::files_under(a);
-    EXPECT_EQ(files, test::files_under(b));
-    EXPECT_GT(files.size(), 10u);
-    for (const std::string& f : files) {
-      if (f.find("snapshot") != std::string::npos) continue;  // HDF5 files carry timestamps
-      EXPECT_EQ(test::read_file(a + "/" + f), test::read_file(b + "/" + f)) << f;
-    }
-  }
   std::string dir_, workflow_, log_;
 };
 
@@ -66,7 +57,7 @@ TEST_F(Resume, KilledMidSweepResumesBitwise) {
       << test::read_file(resumed_log);
   const std::string out = dir_ + "/killed-export";
   EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
-  expect_same_exports(reference, out);
+  test::expect_same_exports(reference, out);
 }
 
 TEST_F(Resume, InterruptStopsCleanlyAndResumesBitwise) {
@@ -84,7 +75,7 @@ TEST_F(Resume, InterruptStopsCleanlyAndResumesBitwise) {
   EXPECT_EQ(test::run_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_), 0);
   const std::string out = dir_ + "/interrupted-export";
   EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
-  expect_same_exports(reference, out);
+  test::expect_same_exports(reference, out);
 }
 
 TEST_F(Resume, InvalidWorkflowWritesNothing) {
@@ -98,19 +89,35 @@ TEST_F(Resume, InvalidWorkflowWritesNothing) {
   EXPECT_NE(log.find("samples.stresses[1]"), std::string::npos) << log;
 }
 
-TEST_F(Resume, SecondProcessOnTheSameCacheFailsClearly) {
-  const std::string cache = dir_ + "/shared";
-  const pid_t pid = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-q"}, log_);
-  ASSERT_GT(pid, 0);
-  ASSERT_TRUE(test::wait_until(pid, [&] {
-    return fs::exists(cache + "/lock") && !test::read_file(cache + "/lock").empty();
-  }));
-  const std::string second = dir_ + "/second.txt";
-  EXPECT_EQ(test::run_grainsweep({"run", workflow_, "--cache", cache}, second), 2);
-  EXPECT_NE(test::read_file(second).find("is in use by grainsweep run (pid"), std::string::npos)
-      << test::read_file(second);
-  ::kill(pid, SIGKILL);
-  test::wait_child(pid);
+TEST_F(Resume, TwoRunsShareACacheAndComputeEachNodeOnce) {
+  const std::string reference = reference_export();
+  const std::string cache = dir_ + "/shared", first = dir_ + "/first.txt",
+                    second = dir_ + "/second.txt";
+  const pid_t a = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-j", "1"}, first);
+  ASSERT_GT(a, 0);
+  ASSERT_TRUE(test::wait_until(a, [&] { return fs::exists(cache + "/locks"); }));
+  const pid_t b = test::spawn_grainsweep({"run", workflow_, "--cache", cache, "-j", "1"}, second);
+  ASSERT_GT(b, 0);
+  // gc needs the cache to itself: it refuses while the runs share it.
+  const std::string gc_log = dir_ + "/gc.txt";
+  EXPECT_EQ(test::run_grainsweep({"gc", workflow_, "--cache", cache}, gc_log), 2);
+  EXPECT_NE(test::read_file(gc_log).find("is in use by"), std::string::npos)
+      << test::read_file(gc_log);
+  EXPECT_EQ(test::wait_child(a), 0) << test::read_file(first);
+  EXPECT_EQ(test::wait_child(b), 0) << test::read_file(second);
+  // Every node was computed by exactly one of the two runs.
+  const std::string logs = test::read_file(first) + test::read_file(second);
+  const Campaign c = expand(load_workflow(workflow_));
+  for (const NodeSpec& n : c.nodes) {
+    int done = 0;
+    for (std::size_t at = logs.find("[done  ] " + n.label + " "); at != std::string::npos;
+         at = logs.find("[done  ] " + n.label + " ", at + 1))
+      ++done;
+    EXPECT_EQ(done, 1) << n.label << "\n" << logs;
+  }
+  const std::string out = dir_ + "/shared-export";
+  EXPECT_EQ(test::run_grainsweep({"export", workflow_, "--cache", cache, "--to", out}, log_), 0);
+  test::expect_same_exports(reference, out);
 }
 
 }  // namespace
