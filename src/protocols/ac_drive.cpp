@@ -56,6 +56,7 @@ json AcStepRecord::to_json() const {
           {"top_period_max_Pa", top_period_max},
           {"bottom_travel_m", bottom_travel},
           {"confined", confined},
+          {"drives", drives},
           {"dem_steps", dem_steps},
           {"wall_seconds", wall_seconds},
           {"time_s", time},
@@ -267,20 +268,11 @@ WindowStress window_stress(const std::vector<Real>& v, std::size_t count, std::s
   return w;
 }
 
-}  // namespace
-
-AcStepRecord run_ac_step(dem::Stepper& stepper, const AcStepParams& p, StageContext& ctx) {
+/// One drive of N periods from the stepper's state, measured over its last N' periods.
+AcStepRecord drive_step(dem::Stepper& stepper, const AcStepParams& p, Real period_steps,
+                        StageContext& ctx) {
   dem::DemState& s = stepper.state();
-  if (p.averaging_periods > p.periods || p.periods < 1 || p.samples_per_period < 2)
-    throw InputError(msg("AC step: N = ", p.periods, ", N' = ", p.averaging_periods,
-                         ", samples per period = ", p.samples_per_period,
-                         ": expected N >= 1, N' <= N and at least 2 samples per period"));
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::int64_t first_step = s.step;
   const Real dt = s.settings.dt;
-  const Real period = 2 * std::numbers::pi / p.omega;
-  const Real period_steps = period / dt;
-  if (!s.forces_valid) stepper.evaluate_forces();
   AcStepRecord r;
   r.stress = p.stress;
   r.omega = p.omega;
@@ -288,14 +280,6 @@ AcStepRecord run_ac_step(dem::Stepper& stepper, const AcStepParams& p, StageCont
   r.periods = p.periods;
   r.averaging_periods = p.averaging_periods;
   r.samples_per_period = p.samples_per_period;
-
-  s.walls[1].normal_law = dem::FixedLaw{};
-  if (p.boundary.kind == BottomBoundary::fixed && p.boundary.settle_periods > 0) {
-    // Re-equilibration with the drive off, so that each step starts at the confining stress.
-    set_bottom_law(s, p, BottomBoundary::period_servo, period_steps);
-    stepper.run(std::llround(p.boundary.settle_periods * period_steps), ctx.stop);
-    if (ctx.stop_requested()) return r;
-  }
   const Real bottom_start = s.walls[0].y;
   set_bottom_law(s, p, p.boundary.kind, period_steps);
   s.walls[1].normal_law = dem::SineLaw{s.walls[1].y, p.amplitude, p.omega, s.time, 0.0};
@@ -313,7 +297,6 @@ AcStepRecord run_ac_step(dem::Stepper& stepper, const AcStepParams& p, StageCont
   stepper.run(sampler.steps(), ctx.stop, &sampler);
   // Leave the top wall at rest at its base position (the drive ends at a whole period).
   s.walls[1].normal_law = dem::FixedLaw{};
-  r.dem_steps = s.step - first_step;
   r.periods = int(r.time.size() / std::size_t(p.samples_per_period));
   r.bottom_travel = s.walls[0].y - bottom_start;
 
@@ -334,6 +317,42 @@ AcStepRecord run_ac_step(dem::Stepper& stepper, const AcStepParams& p, StageCont
   r.top_period_min = top.group_min;
   r.top_period_max = top.group_max;
   r.confined = std::abs(bottom.mean - p.stress) <= p.confinement_tolerance * p.stress;
+  return r;
+}
+
+}  // namespace
+
+AcStepRecord run_ac_step(dem::Stepper& stepper, const AcStepParams& p, StageContext& ctx) {
+  dem::DemState& s = stepper.state();
+  if (p.averaging_periods > p.periods || p.periods < 1 || p.samples_per_period < 2)
+    throw InputError(msg("AC step: N = ", p.periods, ", N' = ", p.averaging_periods,
+                         ", samples per period = ", p.samples_per_period,
+                         ": expected N >= 1, N' <= N and at least 2 samples per period"));
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t first_step = s.step;
+  const Real period_steps = 2 * std::numbers::pi / p.omega / s.settings.dt;
+  if (!s.forces_valid) stepper.evaluate_forces();
+  AcStepRecord r;
+  r.stress = p.stress;
+  r.omega = p.omega;
+  r.amplitude = p.amplitude;
+  r.periods = p.periods;
+  r.averaging_periods = p.averaging_periods;
+  r.samples_per_period = p.samples_per_period;
+
+  s.walls[1].normal_law = dem::FixedLaw{};
+  if (p.boundary.kind == BottomBoundary::fixed && p.boundary.settle_periods > 0) {
+    // Re-equilibration with the drive off, so that each step starts at the confining stress.
+    set_bottom_law(s, p, BottomBoundary::period_servo, period_steps);
+    stepper.run(std::llround(p.boundary.settle_periods * period_steps), ctx.stop);
+    if (ctx.stop_requested()) return r;
+  }
+  for (int drive = 0;; ++drive) {
+    r = drive_step(stepper, p, period_steps, ctx);
+    r.drives = drive + 1;
+    if (r.confined || drive >= p.boundary.repeat_unconfined || ctx.stop_requested()) break;
+  }
+  r.dem_steps = s.step - first_step;
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

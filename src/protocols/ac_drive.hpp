@@ -50,6 +50,10 @@ struct BoundarySettings {
   /// dashpot close to the packing's rho c at 100 kPa.
   ServoSettings reference{6.0, 3e-4, 0.0};
   int settle_periods = 20;  ///< fixed: drive periods of re-equilibration before each step
+  /// A step that ends unconfined (a rearrangement the servo had not yet followed when the
+  /// averaging window began) is driven again, from the state it ended in, up to this many
+  /// times; its record is the last drive's. Steps that stay unconfined are still flagged.
+  int repeat_unconfined = 2;
 };
 
 /// Ends a step before its N periods once the probe layer's oscillation has settled
@@ -93,7 +97,8 @@ struct AcStepRecord {
   Real top_mean_stress = 0, top_period_min = 0, top_period_max = 0;
   Real bottom_travel = 0;
   bool confined = true;
-  std::int64_t dem_steps = 0;         ///< steps taken, re-equilibration included
+  int drives = 0;                     ///< times the step was driven (> 1: repeated unconfined)
+  std::int64_t dem_steps = 0;         ///< steps taken, re-equilibration and repeats included
   std::vector<Real> time;             ///< [s]
   std::vector<Real> layer_height;     ///< l(t) = mean y(top section) - mean y(bottom section) [m]
   std::vector<Real> coordination;     ///< Z_c(t) of the layer's beads

@@ -290,6 +290,7 @@ h5::Group write_record(const h5::Group& parent, const std::string& name, const A
   h5::write_attribute(g, "wall_seconds", r.wall_seconds);
   for (const AcConfinement& c : kAcConfinement) h5::write_attribute(g, c.name, r.*c.member);
   h5::write_attribute(g, "confined", std::int64_t(r.confined));
+  h5::write_attribute(g, "drives", std::int64_t(r.drives));
   h5::write_attribute(g, "dem_steps", r.dem_steps);
   h5::write_attribute(g, "settled", std::int64_t(r.settled));
   h5::write_attribute(g, "samples", std::int64_t(n));
@@ -319,6 +320,7 @@ AcStepRecord read_ac_step_record(const h5::Group& parent, const std::string& nam
   r.wall_seconds = h5::read_double_attribute(g, "wall_seconds");
   for (const AcConfinement& c : kAcConfinement) r.*c.member = h5::read_double_attribute(g, c.name);
   r.confined = h5::read_int_attribute(g, "confined") != 0;
+  r.drives = int(h5::read_int_attribute(g, "drives"));
   r.dem_steps = h5::read_int_attribute(g, "dem_steps");
   r.settled = h5::read_int_attribute(g, "settled") != 0;
   const std::size_t n = read_sample_count(g);

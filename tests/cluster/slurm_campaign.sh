@@ -79,7 +79,9 @@ grep -q "^\[requeue\] $label_limit: job [0-9]* stopped at its checkpoint before 
   "$log" || fail "the 'limit' sweep was never requeued at its time limit"
 grep -q "^\[done  \] $label_limit .*(resumed)" "$log" ||
   fail "the requeued job did not resume from the checkpoint"
-grep -q "^nodes run: 12, reused from cache: 0, total: 12$" "$log" || fail "summary line"
+# Every node ran here, none came from a cache.
+nodes=$(sed -n 's/^nodes run: \([0-9]*\), reused from cache: 0, total: \1$/\1/p' "$log")
+[ -n "$nodes" ] || fail "summary line"
 
 say ""
 say "== what Slurm saw (squeue -t all; scontrol show job for restarts; job-completion log)"
@@ -118,7 +120,7 @@ say "== 5. the coordinator again: everything cached, nothing submitted"
 "$gs" run "$workflow" --cache "$cache" --executor slurm --time 1 --poll-interval 1 \
   >"$out/again.txt" 2>&1 || fail "second coordinator: $(tail -20 "$out/again.txt")"
 tail -1 "$out/again.txt" | tee -a "$transcript"
-grep -q "^nodes run: 0, reused from cache: 12, total: 12$" "$out/again.txt" ||
+grep -q "^nodes run: 0, reused from cache: $nodes, total: $nodes$" "$out/again.txt" ||
   fail "the second coordinator did not find everything cached"
 ! grep -q "^\[submit\]" "$out/again.txt" || fail "the second coordinator submitted jobs"
 

@@ -163,12 +163,12 @@ Campaign expand(const Workflow& w) {
             NodeCoordinates at{sw.name, seed, sigma, amplitude, mu};
             const std::string where = sw.name + "/" + s + "/" + stress_label(sigma) +
                                       "/A=" + g(amplitude) + "/mu=" + g(mu);
-            params::Sweep sp{sw.step, sw.omegas, mu, sw.series};
+            params::Sweep sp{sw.step, sw.omegas, mu, sw.series, sw.dt};
             sp.step.stress = sigma;
             sp.step.amplitude = amplitude;
             const std::size_t sweep =
                 b.add(StageKind::sweep, "sweep/" + where, params::sweep_to_json(sp),
-                      {prepared.at(sigma)}, at, sweep_steps(sp, dt), beads);
+                      {prepared.at(sigma)}, at, sweep_steps(sp, sp.dt > 0 ? sp.dt : dt), beads);
             c.nodes[sweep].runtime = {{"checkpoint_every", sw.checkpoint_every}};
             const std::size_t spectrum = b.add(
                 StageKind::spectrum, "spectrum/" + where,

@@ -27,7 +27,7 @@ constexpr KindInfo kKinds[] = {
     {StageKind::shear, "shear", 3, true},
     {StageKind::moduli, "moduli", 2, false},
     {StageKind::moduli_vs_stress, "moduli_vs_stress", 2, false},
-    {StageKind::sweep, "sweep", 4, true},
+    {StageKind::sweep, "sweep", 5, true},
     {StageKind::spectrum, "spectrum", 2, false},
     {StageKind::peaks, "peaks", 2, false},
     {StageKind::mode_tracking, "mode_tracking", 1, false},

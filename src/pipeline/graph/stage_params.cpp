@@ -199,7 +199,8 @@ Json sweep_to_json(const Sweep& s) {
               {"gain_i", p.boundary.period_servo.gain_i},
               {"max_speed", p.boundary.period_servo.max_speed}}},
             {"reference_servo", servo_to_json(p.boundary.reference)},
-            {"settle_periods", p.boundary.settle_periods}}},
+            {"settle_periods", p.boundary.settle_periods},
+            {"repeat_unconfined", p.boundary.repeat_unconfined}}},
           {"confinement_tolerance", p.confinement_tolerance},
           {"steady_state",
            {{"enabled", p.steady_state.enabled},
@@ -208,6 +209,7 @@ Json sweep_to_json(const Sweep& s) {
             {"tolerance", p.steady_state.tolerance}}},
           {"omegas", s.omegas},
           {"friction", s.friction},
+          {"dt", s.dt},
           {"series", s.series == SeriesStorage::window ? "window" : "full"}};
 }
 
@@ -232,6 +234,7 @@ Sweep sweep_from_json(const Json& j) {
   p.boundary.period_servo.max_speed = ps.at("max_speed");
   p.boundary.reference = servo_from_json(b.at("reference_servo"));
   p.boundary.settle_periods = b.at("settle_periods");
+  p.boundary.repeat_unconfined = b.at("repeat_unconfined");
   p.confinement_tolerance = j.at("confinement_tolerance");
   const Json& ss = j.at("steady_state");
   p.steady_state.enabled = ss.at("enabled");
@@ -240,6 +243,7 @@ Sweep sweep_from_json(const Json& j) {
   p.steady_state.tolerance = ss.at("tolerance");
   s.omegas = j.at("omegas").get<std::vector<Real>>();
   s.friction = j.at("friction");
+  s.dt = j.at("dt");
   s.series = j.at("series") == "full" ? SeriesStorage::full : SeriesStorage::window;
   return s;
 }

@@ -34,6 +34,7 @@ struct Sweep {
   std::vector<Real> omegas;
   Real friction = 0.22;
   SeriesStorage series = SeriesStorage::window;
+  Real dt = 0;  ///< time step of the sweep [s]; 0: the prepared sample's
 };
 Json sweep_to_json(const Sweep& s);
 Sweep sweep_from_json(const Json& j);

@@ -24,7 +24,7 @@ import sys
 
 PAPER_SWEEP_LOW_STRESS = 55e3  # Pa, Fig. 3a (the text also names 10 kPa)
 PAPER_HIGH_STRESS = 695e3  # Pa, Figs. 3b, 6, 7, 9
-FLAG_COLUMNS = ("confinement_lost",)  # per-step flags: 1 marks a step not to be trusted
+FLAG_COLUMNS = ("confined",)  # per-step flags: 0 marks a step that lost its confinement
 DPI = 150
 
 
@@ -101,7 +101,7 @@ def finite(row, *columns):
 
 
 def flagged(row):
-    return any(row.get(c, "0") not in ("0", "nan") for c in FLAG_COLUMNS)
+    return any(row.get(c, "1") == "0" for c in FLAG_COLUMNS)
 
 
 def distinct(rows, column):
@@ -265,7 +265,7 @@ def flag_note(rows, excluded):
     if not n:
         return None
     how = "left out" if excluded else "drawn as grey crosses"
-    return "%d step%s flagged %s %s" % (n, "s" if n > 1 else "", "/".join(FLAG_COLUMNS), how)
+    return "%d step%s flagged confined = 0 (lost confinement) %s" % (n, "s" if n > 1 else "", how)
 
 
 # --- figures ---------------------------------------------------------------------------------
@@ -429,10 +429,10 @@ def fig3(ctx, plt, colors, cm):
     notes = []
     if len(panels) == 1:
         notes.append("the campaign sweeps one stress only: one panel")
-    harmonics = present(ctx.tables[STEPS], ("local_strain_2w", "local_strain_3w"))
+    harmonics = present(ctx.tables[STEPS], ("local_strain_h2", "local_strain_h3"))
     if not harmonics:
         notes.append(
-            "harmonics not marked: steps.csv has no local_strain_2w / local_strain_3w "
+            "harmonics not marked: steps.csv has no local_strain_h2 / local_strain_h3 "
             "(the 2w and 3w amplitudes of eps_local)"
         )
     flags = present(ctx.tables[STEPS], FLAG_COLUMNS)
@@ -615,7 +615,7 @@ def fig4(ctx, plt, colors, cm):
     return Plot(sidecars, draw, caption, notes)
 
 
-MODE_SHAPES = "mode_shape_profile.csv"
+MODE_SHAPES = "mode_shapes_strain_profile.csv"
 
 
 @figure(
@@ -624,19 +624,20 @@ MODE_SHAPES = "mode_shape_profile.csv"
     "Strain profiles at the first modes against the lambda/4, 3 lambda/4 and lambda/2 shapes",
     {
         MODE_SHAPES: (
-            ["seed", "stress_Pa", "mode_id", "y_m", "signed_amplitude"],
-            "a mode_shape node writing the strain profile of each tracked resonance "
-            "(table 'profile'); none is wired into the campaign graph yet",
+            ["seed", "stress_Pa", "resonance", "relative_height", "signed_strain"],
+            "mode_shapes nodes: the strain between adjacent slabs at each resonance of a sweep",
         ),
-        "samples.csv": (["seed", "stress_Pa", "height_m"], "preparation nodes"),
     },
 )
 def fig5(ctx, plt, colors, cm):
-    rows = [r for r in ctx.rows(MODE_SHAPES) if finite(r, "y_m", "signed_amplitude")]
+    rows = [r for r in ctx.rows(MODE_SHAPES) if finite(r, "relative_height", "signed_strain")]
     if "friction" in ctx.tables[MODE_SHAPES].header:
         rows = select(rows, friction=ctx.baseline_friction(rows))
     seed = ctx.first_seed(rows)
     rows = select(rows, seed=seed)
+    if "sweep" in ctx.tables[MODE_SHAPES].header:
+        # One sweep group (the first in the campaign's order that has profiles).
+        rows = [r for r in rows if r["sweep"] == rows[0]["sweep"]] if rows else rows
     if "amplitude_m" in ctx.tables[MODE_SHAPES].header:
         # The linear regime: the smallest drive amplitude of each stress.
         keep = []
@@ -650,71 +651,67 @@ def fig5(ctx, plt, colors, cm):
     panels = [
         p
         for i, p in enumerate(panels)
-        if p not in panels[:i] and select(rows, stress_Pa=p[0], mode_id=p[1])
+        if p not in panels[:i] and select(rows, stress_Pa=p[0], resonance=p[1])
     ]
     if not panels:
-        raise Unsupported("%s has no profile of mode 0 or 1" % MODE_SHAPES)
-    chosen = [r for r in rows if (num(r, "stress_Pa"), num(r, "mode_id")) in panels]
+        raise Unsupported("%s has no profile of the first or second resonance" % MODE_SHAPES)
+    chosen = [r for r in rows if (num(r, "stress_Pa"), num(r, "resonance")) in panels]
     columns = present(
         ctx.tables[MODE_SHAPES],
         (
+            "sweep",
             "seed",
             "stress_Pa",
             "amplitude_m",
             "friction",
-            "mode_id",
+            "resonance",
             "omega_rad_s",
-            "y_m",
-            "signed_amplitude",
+            "relative_height",
+            "signed_strain",
         ),
     )
     side = Sidecar("fig5_mode_shapes.csv", MODE_SHAPES, columns, chosen)
-    heights = Sidecar(
-        "fig5_heights.csv",
-        "samples.csv",
-        ["seed", "stress_Pa", "height_m"],
-        [r for r in select(ctx.rows("samples.csv"), seed=seed) if num(r, "stress_Pa") in stresses],
-    )
 
-    def shapes(y, ly):
+    def shapes(h):
+        # Strain profiles of a column with a strain node at the top (lambda/4, 3 lambda/4), the
+        # paper's lambda/2 as its text describes it (small at both ends), and the lambda/2
+        # strain of a column clamped at both ends (largest at the ends).
         return {
-            "lambda/4": math.cos(math.pi * y / (2 * ly)),
-            "3 lambda/4": math.cos(3 * math.pi * y / (2 * ly)),
-            "lambda/2": math.sin(math.pi * y / ly),
+            "lambda/4": math.cos(math.pi * h / 2),
+            "3 lambda/4": math.cos(3 * math.pi * h / 2),
+            "lambda/2 as printed": math.sin(math.pi * h),
+            "lambda/2 clamped ends": math.cos(math.pi * h),
         }
 
     def draw():
         fig, axes = plt.subplots(1, len(panels), figsize=(3.2 * len(panels), 3.6), squeeze=False)
         for ax, (s, m) in zip(axes[0], panels):
-            rs = sorted(select(side.rows, stress_Pa=s, mode_id=m), key=lambda r: num(r, "y_m"))
-            ly = num(select(heights.rows, stress_Pa=s)[0], "height_m")
-            ys = [num(r, "y_m") for r in rs]
-            data = [num(r, "signed_amplitude") for r in rs]
-            ax.plot(data, [y / ly for y in ys], "o", ms=4, color="k", label="DEM")
-            fine = [ly * k / 60 for k in range(61)]
-            for (name, _), style in zip(shapes(0, ly).items(), ("-", "--", ":")):
-                f = [shapes(y, ly)[name] for y in ys]
+            rs = sorted(
+                select(side.rows, stress_Pa=s, resonance=m), key=lambda r: num(r, "relative_height")
+            )
+            hs = [num(r, "relative_height") for r in rs]
+            data = [num(r, "signed_strain") for r in rs]
+            ax.plot(data, hs, "o", ms=4, color="k", label="DEM")
+            fine = [k / 60 for k in range(61)]
+            for name, style in zip(shapes(0), ("-", "--", ":", "-.")):
+                f = [shapes(h)[name] for h in hs]
                 scale = sum(d * g for d, g in zip(data, f)) / max(1e-300, sum(g * g for g in f))
-                ax.plot(
-                    [scale * shapes(y, ly)[name] for y in fine],
-                    [y / ly for y in fine],
-                    style,
-                    lw=0.8,
-                    label=name,
-                )
-            ax.set_xlabel("signed eps_local")
+                ax.plot([scale * shapes(h)[name] for h in fine], fine, style, lw=0.8, label=name)
+            omega = num(rs[0], "omega_rad_s") if rs and "omega_rad_s" in rs[0] else float("nan")
+            ax.set_xlabel("signed eps (between slabs)")
             ax.set_ylabel("y / l_y")
-            ax.set_title("%s, mode %d" % (kpa(s), int(m)))
+            ax.set_title("%s, resonance %d (%.3g rad/s)" % (kpa(s), int(m) + 1, omega))
             ax.legend()
         return fig
 
     caption = (
-        "Signed local-strain amplitude of each slab against height at the first resonances "
-        "(lowest drive amplitude), with the standing-wave strain shapes cos(pi y/2l_y) (lambda/4), "
-        "cos(3 pi y/2l_y) (3 lambda/4) and sin(pi y/l_y) (lambda/2), each scaled to the data by "
-        "least squares. Sample: %s." % ctx.sample_text()
+        "Signed strain amplitude between adjacent slabs against relative height at the first "
+        "resonances (lowest drive amplitude), with the standing-wave strain shapes cos(pi h/2) "
+        "(lambda/4), cos(3 pi h/2) (3 lambda/4), the paper's lambda/2 as its text describes it "
+        "(sin(pi h), small at both walls) and the lambda/2 strain of a column clamped at both ends "
+        "(cos(pi h)), each scaled to the data by least squares. Sample: %s." % ctx.sample_text()
     )
-    return Plot([side, heights], draw, caption)
+    return Plot([side], draw, caption)
 
 
 LAYER = "layer_stats.csv"
@@ -737,7 +734,7 @@ def trusted_layer_rows(ctx):
     "fig6_velocity_ratio",
     "Fig. 6",
     "v_local / v_drive against strain near 695 kPa",
-    {LAYER: (LAYER_KEYS + ["velocity_ratio"], LAYER_PRODUCER)},
+    {LAYER: (LAYER_KEYS + ["velocity_ratio_peak"], LAYER_PRODUCER)},
 )
 def fig6(ctx, plt, colors, cm):
     table, rows, mu = trusted_layer_rows(ctx)
@@ -1127,38 +1124,38 @@ def comparison(ctx):
         add("<Z_c> at resonance", "4.86; up to 5.71", "n/a", "no layer_stats rows")
 
     sound = [
-        (name, r)
-        for name, t in sorted(ctx.tables.items())
-        if name.startswith("sound_speed")
-        for r in t.rows
-        if "stress_Pa" in r and ("modulus_Pa" in r or "modulus" in r)
+        r
+        for r in ctx.rows("resonance_modulus_resonance_modulus.csv")
+        if finite(r, "stress_Pa", "modulus_packing_density_Pa", "modulus_grain_density_Pa")
     ]
-    moduli = [
-        r for r in ctx.rows("moduli_vs_stress.csv") if finite(r, "bulk_Pa", "shear_modulus_Pa")
-    ]
-    if sound and moduli:
+    if sound:
         parts = []
-        for name, r in sound:
-            rho_c2 = num(r, "modulus_Pa" if "modulus_Pa" in r else "modulus")
-            same = select(moduli, stress_Pa=num(r, "stress_Pa"), seed=int(r["seed"]))
-            if same:
-                m = num(same[0], "bulk_Pa") + 4 * num(same[0], "shear_modulus_Pa") / 3
-                parts.append(
-                    "%s: %s against M = %s Pa (%s)"
-                    % (kpa(num(r, "stress_Pa")), fmt(rho_c2), fmt(m), fmt(rho_c2 / m, 2))
+        for r in sound:
+            m = num(r, "cycles_p_wave_modulus_Pa") if finite(r, "cycles_p_wave_modulus_Pa") else None
+            parts.append(
+                "%s: rho_grain c^2 = %s, phi rho c^2 = %s Pa%s"
+                % (
+                    kpa(num(r, "stress_Pa")),
+                    fmt(num(r, "modulus_grain_density_Pa")),
+                    fmt(num(r, "modulus_packing_density_Pa")),
+                    " against M = K + 4G/3 = %s Pa (%s)"
+                    % (fmt(m), fmt(num(r, "modulus_packing_density_Pa") / m, 2))
+                    if m
+                    else "",
                 )
+            )
         add(
-            "rho c^2 from the resonance against M = K + 4G/3 from the cycles",
-            "K = rho c^2 ~ 625 MPa at 695 kPa, consistent with the static test",
-            "; ".join(parts) or "n/a",
-            "ratio rho c^2 / M in parentheses",
+            "rho c^2 from the first resonance (lambda = 2 l_y) against M = K + 4G/3 from the cycles",
+            "K = rho c^2 ~ 625 MPa at 695 kPa (rho = 2500 kg/m^3), consistent with the static test",
+            "; ".join(parts),
+            "ratio phi rho c^2 / M in parentheses",
         )
     else:
         add(
             "rho c^2 from the resonance against the cycles' moduli",
             "K = rho c^2 ~ 625 MPa at 695 kPa (c = lambda omega / 2 pi, lambda = 2 l_y)",
             "n/a",
-            "no sound_speed table in the export (a node storing analysis::SoundSpeed: modulus, per stress)",
+            "no resonance_modulus rows in the export",
         )
 
     steps = ctx.rows(STEPS)

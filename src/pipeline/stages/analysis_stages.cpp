@@ -164,6 +164,7 @@ const Confinement kConfinement[] = {
      [](const protocols::AcStepRecord& r) { return double(r.bottom_period_max); }},
     {"bottom_travel", "m",
      [](const protocols::AcStepRecord& r) { return double(r.bottom_travel); }},
+    {"drives", "", [](const protocols::AcStepRecord& r) { return double(r.drives); }},
 };
 
 Artifact spectrum(const NodeSpec& node, const std::vector<Artifact>& in) {

@@ -229,6 +229,7 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
   if (!result.resumed) {
     state = load_entry_state(env.store, c.nodes[node.inputs.at(0)].key);
     protocols::override_friction(state, sw.friction);
+    if (sw.dt > 0) state.settings.dt = sw.dt;
   }
   std::filesystem::create_directories(partial);
 

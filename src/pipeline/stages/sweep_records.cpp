@@ -65,6 +65,7 @@ const ScalarField kScalars[] = {
     GS_SCALAR(top_period_max, "Pa", Real),
     GS_SCALAR(bottom_travel, "m", Real),
     GS_SCALAR(confined, "", bool),
+    GS_SCALAR(drives, "", int),
     GS_SCALAR(dem_steps, "", std::int64_t),
     GS_SCALAR(settled, "", bool),
 };

@@ -301,15 +301,17 @@ SweepSpec parse_sweep(JsonReader& r, const SampleSpec& samples, const dem::Mater
            msg("N' <= N = ", p.periods,
                " (the averaging window is the last N' of the N periods driven)"));
   p.samples_per_period = int(r.integer("samples_per_period", p.samples_per_period, 4, 100000));
+  if (r.has("dt")) s.dt = r.number("dt", 0.0, 1e-10, 1e-5);
+  const Real dt = s.dt > 0 ? s.dt : settings.dt;
   const Real highest = s.omegas.back();
   const Real sample_interval = 2 * std::numbers::pi / highest / p.samples_per_period;
-  if (sample_interval < settings.dt)
+  if (sample_interval < dt)
     r.fail("samples_per_period", msg(p.samples_per_period),
-           msg("at most ", std::floor(2 * std::numbers::pi / highest / settings.dt),
+           msg("at most ", std::floor(2 * std::numbers::pi / highest / dt),
                " at the highest frequency ", highest,
                " rad/s: a sample interval must be at least "
                "one time step dt = ",
-               settings.dt, " s"));
+               dt, " s"));
   s.friction = number_list(r, "friction", {material.friction}, 1, non_negative,
                            "a friction coefficient mu_s >= 0");
   require_increasing(r, "friction", s.friction, "friction coefficients");
@@ -340,6 +342,7 @@ SweepSpec parse_sweep(JsonReader& r, const SampleSpec& samples, const dem::Mater
     }
     parse_servo(*b, "reference_servo", bs.reference);
     bs.settle_periods = int(b->integer("settle_periods", bs.settle_periods, 0, 100000000));
+    bs.repeat_unconfined = int(b->integer("repeat_unconfined", bs.repeat_unconfined, 0, 100));
     b->finish();
   }
   p.confinement_tolerance = r.number("confinement_tolerance", p.confinement_tolerance, 1e-6, 1.0);

@@ -56,6 +56,7 @@ struct SweepSpec {
   protocols::AcStepParams
       step;  ///< N, N', samples per period, probe, servo (stress/omega/A per node)
   SeriesStorage series = SeriesStorage::window;
+  Real dt = 0;               ///< the sweep's time step [s]; 0: the sample's (integration.dt)
   int checkpoint_every = 1;  ///< frequency steps between checkpoints
 };
 

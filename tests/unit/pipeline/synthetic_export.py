@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes a synthetic export (docs/export-format.md) holding every table and column the report
-can read, including those no node writes yet: the 2w and 3w harmonics, the confinement_lost
+can read, including those no node writes yet: the 2w and 3w harmonics, the confined
 flag, two velocity ratios, a second shear-modulus reading, mode-shape profiles and a friction
 study at three mu_s. The numbers follow simple closed forms (a damped resonance that softens with
 amplitude, Hertz-like power laws); test_report.cpp draws every figure from it.
@@ -130,9 +130,9 @@ def main():
                             coordination=4.86 + 0.3 * strain / 1e-3,
                             slipping_ratio=0.2 * strain / 1e-3 / (1 + mu),
                             kinetic_energy_J=1e-9 * gain,
-                            local_strain_2w=strain * gain * 0.05,
-                            local_strain_3w=strain * gain * 0.02,
-                            confinement_lost=flag,
+                            local_strain_h2=strain * gain * 0.05,
+                            local_strain_h3=strain * gain * 0.02,
+                            confined=1 - flag,
                         )
                     )
                 for m in (0, 1) if s < 1e5 else (0,):
@@ -164,13 +164,13 @@ def main():
                             profiles.append(
                                 dict(
                                     coords,
-                                    mode_id=m,
+                                    resonance=m,
                                     omega_rad_s=wm,
-                                    y_m=y,
-                                    mean_height_m=ly / 8,
-                                    amplitude=abs(shape) * strain * 20,
-                                    phase=0.0,
-                                    signed_amplitude=shape * strain * 20,
+                                    step_omega_rad_s=wm,
+                                    relative_height=y / ly,
+                                    strain_amplitude=abs(shape) * strain * 20,
+                                    strain_phase_rad=0.0,
+                                    signed_strain=shape * strain * 20,
                                 )
                             )
                 flag = 1 if (s, mu, amp) == FLAGGED else 0
@@ -189,9 +189,9 @@ def main():
                         "slipping_ratio": 0.2 * strain / 1e-3 / (1 + mu),
                         "v_local_m_s": w0 * amp * 0.7,
                         "v_drive_m_s": w0 * amp,
-                        "velocity_ratio": 0.7 / (1 + strain / 1e-3),
+                        "velocity_ratio_paper": 0.7 / (1 + strain / 1e-3),
                         "velocity_ratio_peak": 1 / (1 + strain / 1e-3),
-                        "confinement_lost": flag,
+                        "confined": 1 - flag,
                     }
                 )
             soft.append(
@@ -225,7 +225,7 @@ def main():
     write(out, "modes.csv", modes)
     write(out, "softening.csv", soft)
     write(out, "layer_stats.csv", layer)
-    write(out, "mode_shape_profile.csv", profiles)
+    write(out, "mode_shapes_strain_profile.csv", profiles)
     write(out, "collapse_points.csv", points)
     write(
         out,
@@ -252,14 +252,16 @@ def main():
             {
                 "seed": SEED,
                 "stress_Pa": s,
-                "omega": w0,
-                "height": HEIGHT[s],
-                "speed": c,
-                "density": 1500.0,
-                "modulus": 1500.0 * c * c,
+                "friction": 0.22,
+                "omega_rad_s": w0,
+                "height_m": HEIGHT[s],
+                "speed_m_s": c,
+                "modulus_grain_density_Pa": 2500.0 * c * c,
+                "modulus_packing_density_Pa": 1500.0 * c * c,
+                "cycles_p_wave_modulus_Pa": 1400.0 * c * c,
             }
         )
-    write(out, "sound_speed_sound_speed.csv", sound)
+    write(out, "resonance_modulus_resonance_modulus.csv", sound)
     summary = {
         "workflow": "synthetic",
         "nodes": 0,

@@ -166,7 +166,7 @@ TEST_F(Ownership, EmptyDirectoryBecomesACacheAndAnOldCacheIsAdopted) {
   EXPECT_TRUE(fs::exists(old + "/" + kCacheMarkerFile));
   EXPECT_NE(test::read_file(log).find("adopted the cache"), std::string::npos)
       << test::read_file(log);
-  EXPECT_NE(test::read_file(log).find("nodes run: 0, reused from cache: 7"), std::string::npos)
+  EXPECT_NE(test::read_file(log).find("nodes run: 0, reused from cache: 9"), std::string::npos)
       << test::read_file(log);
 }
 

@@ -51,14 +51,15 @@ TEST_F(Export, NoTableHasAnEmptyCell) {
     }
   }
   // samples, moduli, power laws, cycles, steps, peaks, modes, softening, collapse and its points,
-  // layer statistics, and one spectra/ file per sweep (2 stresses x 3 amplitudes).
-  EXPECT_EQ(tables, 11 + 6);
+  // layer statistics, the two mode-shape profiles, the resonance modulus, and one spectra/ file
+  // per sweep (2 stresses x 3 amplitudes).
+  EXPECT_EQ(tables, 14 + 6);
   const test::Csv collapse = test::read_csv(out_ + "/collapse.csv");
   ASSERT_EQ(collapse.rows.size(), 1u);
-  EXPECT_NE(collapse.rows[0][collapse.column("note")].find("at least 2 stresses"),
+  EXPECT_NE(collapse.rows[0][collapse.column("note")].find("two or more stresses"),
             std::string::npos);
   EXPECT_EQ(test::read_csv(out_ + "/collapse_points.csv").header,
-            (std::vector<std::string>{"sweep", "seed", "friction", "mode", "axis"}));
+            (std::vector<std::string>{"seed", "friction", "axis"}));
 }
 
 TEST_F(Export, SamplesCarryHeightMassAndWallStresses) {

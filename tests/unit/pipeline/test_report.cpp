@@ -73,16 +73,15 @@ void expect_sidecars_are_export_rows(const std::string& report, const std::strin
 TEST(Report, DrawsWhatTheCampaignSupportsAndListsTheRest) {
   const test::CachedCampaign c = test::cached_report_campaign();
   const std::string out = test_dir() + "/report";
-  // What an earlier report in the same directory could have left: a mode-shape table and a
-  // friction figure this campaign cannot have. Neither may be read or shown.
+  // What an earlier report in the same directory could have left: a table this campaign does not
+  // write and a friction figure it cannot have. Neither may be read or shown.
   fs::create_directories(out + "/data");
   fs::create_directories(out + "/figures");
-  std::ofstream(out + "/data/mode_shape_profile.csv")
-      << "seed,stress_Pa,mode_id,y_m,signed_amplitude\n3,1e+05,0,0.001,1e-05\n";
+  std::ofstream(out + "/data/stale_table.csv") << "seed,stress_Pa\n3,1e+05\n";
   std::ofstream(out + "/figures/fig9_friction.png") << "stale";
   ASSERT_EQ(test::run_grainsweep({"report", c.workflow, "--cache", c.cache, "--to", out}, c.log), 0)
       << test::read_file(c.log);
-  EXPECT_FALSE(fs::exists(out + "/data/mode_shape_profile.csv"));
+  EXPECT_FALSE(fs::exists(out + "/data/stale_table.csv"));
   const json doc = json::parse(test::read_file(out + "/figures.json"));
   std::set<std::string> drawn, listed;
   const std::string md = test::read_file(out + "/report.md");
@@ -100,16 +99,13 @@ TEST(Report, DrawsWhatTheCampaignSupportsAndListsTheRest) {
       EXPECT_FALSE(fs::exists(out + "/figures/" + id + ".png")) << id;
     }
   }
-  // The tiny campaign has one friction and no mode-shape node: Figs. 5 and 9 cannot be drawn.
-  EXPECT_EQ(listed, (std::set<std::string>{"fig5_mode_shapes", "fig9_friction"}));
+  // The tiny campaign has one friction: Fig. 9 cannot be drawn.
+  EXPECT_EQ(listed, (std::set<std::string>{"fig9_friction"}));
   std::set<std::string> all = drawn;
   all.insert(listed.begin(), listed.end());
   EXPECT_EQ(all, kAllFigures);
   for (const json& f : doc.at("figures")) {
     const std::string reason = f.at("reason");
-    if (f.at("id") == "fig5_mode_shapes") {
-      EXPECT_NE(reason.find("mode_shape"), std::string::npos) << reason;
-    }
     if (f.at("id") == "fig9_friction") {
       EXPECT_NE(reason.find("one friction"), std::string::npos) << reason;
     }
@@ -170,11 +166,11 @@ TEST(Report, SyntheticExportWithEveryColumnDrawsEveryFigure) {
     const std::string notes = f.at("notes").dump();
     if (f.at("id") == "fig3_sweeps") {
       // The flagged step is drawn apart and said so; the harmonics are drawn.
-      EXPECT_NE(notes.find("1 step flagged confinement_lost drawn as grey crosses"),
+      EXPECT_NE(notes.find("1 step flagged confined = 0 (lost confinement) drawn as grey crosses"),
                 std::string::npos)
           << notes;
       EXPECT_EQ(notes.find("harmonics not marked"), std::string::npos) << notes;
-      EXPECT_NE(f.at("sidecars").at(0).at("columns").dump().find("local_strain_3w"),
+      EXPECT_NE(f.at("sidecars").at(0).at("columns").dump().find("local_strain_h3"),
                 std::string::npos);
     }
     if (f.at("id") == "fig9_friction") {

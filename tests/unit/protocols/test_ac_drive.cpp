@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <numbers>
 
 #include "dem/contact/mixing.hpp"
 #include "protocols/ac_drive.hpp"
@@ -213,8 +214,9 @@ TEST(AcDrive, LayerContactStatisticsEqualIndependentRecount) {
 }
 
 TEST(AcDrive, StrongDriveKeepsItsConfinementAndAWeakServoIsFlagged) {
-  // A drive strain near 5e-5 compacts a small sample: the period servo must follow while the
-  // reference law at k_p = 3e-4 (corner frequency below the drive) cannot.
+  // A drive strain near 5e-5 compacts a small sample: the period servo must follow (repeating a
+  // step whose averaging window a rearrangement burst spoilt) while the reference law at
+  // k_p = 3e-4 (corner frequency below the drive) cannot, repeats or not.
   const dem::DemState prepared = testing::prepared_sample(1e5, 150, 4);
   for (BottomBoundary kind : {BottomBoundary::period_servo, BottomBoundary::reference_servo}) {
     dem::DemState s = prepared;
@@ -225,18 +227,25 @@ TEST(AcDrive, StrongDriveKeepsItsConfinementAndAWeakServoIsFlagged) {
     p.averaging_periods = 20;
     p.samples_per_period = 20;
     p.boundary.kind = kind;
+    if (kind == BottomBoundary::reference_servo) p.boundary.repeat_unconfined = 0;
     StageContext ctx;
     ctx.threads = 2;
     const std::vector<AcStepRecord> steps = run_sweep(s, p, {1.2e5, 2.0e5, 2.8e5, 3.6e5}, ctx);
-    int flagged = 0;
+    int flagged = 0, drives = 0;
     double worst = 0;
     for (const AcStepRecord& r : steps) {
       flagged += r.confined ? 0 : 1;
+      drives += r.drives;
+      EXPECT_GE(r.drives, 1);
+      const double drive_steps = p.periods * 2 * std::numbers::pi / r.omega / s.settings.dt;
+      EXPECT_NEAR(double(r.dem_steps), r.drives * drive_steps, r.drives)
+          << "every drive runs its N periods";
       worst = std::max(worst, std::abs(r.bottom_mean_stress / p.stress - 1));
       EXPECT_EQ(r.confined, std::abs(r.bottom_mean_stress - p.stress) <= 0.02 * p.stress);
     }
     std::cout << to_string(kind) << ": " << flagged << " of " << steps.size()
-              << " steps flagged, worst mean-stress error " << worst << "\n";
+              << " steps flagged after " << drives << " drives, worst mean-stress error " << worst
+              << "\n";
     if (kind == BottomBoundary::period_servo) {
       EXPECT_EQ(flagged, 0);
       EXPECT_LT(worst, 0.02);
