@@ -20,7 +20,7 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 
-extern "C" void on_stop_signal(int signal) {
+extern "C" void on_node_stop_signal(int signal) {
   // Stop at the next boundary after a checkpoint. A second Ctrl-C kills; SIGTERM and SIGUSR1
   // (Slurm's cancel and time-limit warning) never do: the scheduler's SIGKILL follows anyway.
   g_stop.store(true);
@@ -41,7 +41,7 @@ constexpr int kExitStopped = 130, kExitBusy = 75, kExitInputMissing = 4, kExitFa
 
 int run_node(const NodeOptionsCli& o) {
   // From the start: a stop requested while the cache is opened means the node never starts.
-  for (int s : {SIGINT, SIGTERM, SIGUSR1}) std::signal(s, on_stop_signal);
+  for (int s : {SIGINT, SIGTERM, SIGUSR1}) std::signal(s, on_node_stop_signal);
   const pipeline::LoadedWorkflow w = pipeline::load_campaign(o.workflow);
   const std::size_t k = pipeline::resolve_node(w.campaign, o.node);
   const pipeline::NodeSpec& node = w.campaign.nodes[k];

@@ -61,6 +61,10 @@ class RunningNodes : public pipeline::RunObserver {
     next_.finished(node, r);
   }
   void warning(const std::string& text) override { next_.warning(text); }
+  void event(const pipeline::NodeSpec& node, const std::string& tag,
+             const std::string& text) override {
+    next_.event(node, tag, text);
+  }
 
   std::string describe() {
     std::lock_guard<std::mutex> guard(mutex_);

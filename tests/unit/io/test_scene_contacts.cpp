@@ -105,7 +105,7 @@ TEST(SceneContacts, BadTangentialHistoriesNameTheirPath) {
   expect_error(frictionless, "tangential_history", "friction is 0");
   Json twins = history(Json::parse(R"([{"i": 10, "j": 11, "xi": [0, 0, 1e-9]}])"));
   twins["particles"][2]["id"] = 10;
-  expect_error(twins, "particles[2].id", "unique ids");
+  expect_error(twins, "particles[2].id", "an id no other bead has");
 }
 
 TEST(SceneContacts, BadLoadsAndWallVelocitiesNameTheirPath) {

@@ -7,8 +7,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
+#include "pipeline/store/cache_lock.hpp"
+#include "pipeline/store/cache_store.hpp"
 #include "run_helpers.hpp"
 #include "tiny_workflow.hpp"
 
@@ -39,33 +42,31 @@ TEST(Signals, SigtermStopsAtACheckpointWithStatus143AndResumes) {
 }
 
 TEST(Signals, AStopThatCannotHappenSoonSaysWhy) {
-  // A second run waits (--wait) for the lock of a first, long run; SIGTERM cannot stop it until
-  // the lock is free, and it says so. Once the first run is gone it stops without running.
+  // A run waits (--wait) while the cache is held exclusively (as gc holds it); SIGTERM cannot
+  // stop it until the lock is free, and it says so. Once the lock is free it stops without
+  // running anything.
   const std::string dir = test::fresh_dir("SlowStopSaysWhy");
-  const std::string workflow = test::write_json(dir + "/paper.json", nlohmann::json::object());
-  const std::string cache = dir + "/cache", first_log = dir + "/first.txt",
-                    second_log = dir + "/second.txt";
-  const pid_t first = test::spawn_grainsweep({"run", workflow, "--cache", cache, "-q"}, first_log);
-  ASSERT_GT(first, 0);
-  ASSERT_TRUE(test::wait_until(first, [&] {
-    return fs::exists(cache + "/lock") && !test::read_file(cache + "/lock").empty();
-  })) << test::read_file(first_log);
-  const pid_t second =
-      test::spawn_grainsweep({"run", workflow, "--cache", cache, "--wait"}, second_log);
-  ASSERT_GT(second, 0);
-  ASSERT_TRUE(test::wait_until(second, [&] {
-    return test::read_file(second_log).find("waiting for it") != std::string::npos;
-  })) << test::read_file(second_log);
-  ::kill(second, SIGTERM);
+  nlohmann::json doc = test::tiny_workflow();
+  doc["cycles"]["enabled"] = false;
+  const std::string workflow = test::write_json(dir + "/tiny.json", doc);
+  const std::string cache = dir + "/cache", log = dir + "/second.txt";
+  CacheStore(cache).open(CacheAccess::write);  // a new cache, marker and all
+  std::optional<CacheLock> gc_lock;
+  gc_lock.emplace(cache, CacheLock::Mode::exclusive, false, "gc (this test)");
+  const pid_t run = test::spawn_grainsweep({"run", workflow, "--cache", cache, "--wait"}, log);
+  ASSERT_GT(run, 0);
+  ASSERT_TRUE(test::wait_until(run, [&] {
+    return test::read_file(log).find("waiting for it") != std::string::npos;
+  })) << test::read_file(log);
+  ::kill(run, SIGTERM);
   const bool explained = test::wait_until(
-      second,
-      [&] { return test::read_file(second_log).find("still stopping") != std::string::npos; }, 20);
-  ::kill(first, SIGKILL);
-  test::wait_child(first);
-  EXPECT_TRUE(explained) << test::read_file(second_log);
-  EXPECT_NE(test::read_file(second_log).find("no node has started yet"), std::string::npos)
-      << test::read_file(second_log);
-  EXPECT_EQ(test::wait_child(second), 143) << test::read_file(second_log);
+      run, [&] { return test::read_file(log).find("still stopping") != std::string::npos; }, 20);
+  gc_lock.reset();
+  EXPECT_TRUE(explained) << test::read_file(log);
+  EXPECT_NE(test::read_file(log).find("no node has started yet"), std::string::npos)
+      << test::read_file(log);
+  EXPECT_EQ(test::wait_child(run), 143) << test::read_file(log);
+  EXPECT_EQ(test::read_file(log).find("[start ]"), std::string::npos) << test::read_file(log);
 }
 
 }  // namespace
