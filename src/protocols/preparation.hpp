@@ -52,7 +52,8 @@ struct PerturbationParams {
   Real omega = 1.26e5;             ///< [rad/s] (paper)
   Real relative_amplitude = 5e-5;  ///< A = relative_amplitude * l_y at the stage start
   ServoSettings servo;
-  EquilibriumCriterion criterion;  ///< off by default: the paper's purpose is to shake
+  /// Off by default: the stage's purpose is to shake the packing for its whole duration.
+  EquilibriumCriterion criterion{.enabled = false};
 };
 
 struct RelaxationParams {

@@ -140,5 +140,19 @@ TEST(WorkflowValidation, ShippedWorkflowsAreValid) {
   EXPECT_NO_THROW(parse_workflow(test::tiny_workflow()));
 }
 
+TEST(WorkflowValidation, PaperWorkflowRunsThePapersFixedStages) {
+  // The paper runs fixed stages of 0.2, 2 and 7.8 s: no equilibrium criterion may end one early.
+  const Workflow w = load_workflow(std::string(GS_SOURCE_DIR) + "/workflows/paper.json");
+  const PreparationSpec& p = w.preparation;
+  EXPECT_EQ(p.compaction.duration, 0.2);
+  EXPECT_EQ(p.perturbation.duration, 2.0);
+  EXPECT_EQ(p.relaxation.duration, 7.8);
+  EXPECT_FALSE(p.compaction.criterion.enabled);
+  EXPECT_FALSE(p.perturbation.criterion.enabled);
+  EXPECT_FALSE(p.relaxation.criterion.enabled);
+  // docs/workflow-format.md: the perturbation's criterion is off unless a workflow turns it on.
+  EXPECT_FALSE(parse_workflow(json::object()).preparation.perturbation.criterion.enabled);
+}
+
 }  // namespace
 }  // namespace gs::pipeline
