@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -226,7 +227,19 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
           moduli.add(with(at, "note", c(a.summary.value("reason", ""))));
           break;
         }
-        append_table_rows(moduli, with(at, "note", "ok"), "moduli", a.table("moduli"));
+        // The shear reading the workflow did not choose (docs/analysis.md), beside the chosen one.
+        Row lead = with(at, "note", "ok");
+        const io::ColumnTable* other = a.has_table("moduli_other_shear_reading")
+                                           ? &a.table("moduli_other_shear_reading")
+                                           : nullptr;
+        for (const char* name : {"bulk", "shear_modulus"}) {
+          double value = std::numeric_limits<double>::quiet_NaN();
+          for (std::size_t k = 0; other && k < other->names.size(); ++k)
+            if (other->names[k] == name && !other->columns[k].empty())
+              value = other->columns[k].front();
+          lead = with(lead, std::string(name) + "_other_shear_reading_Pa", c(value));
+        }
+        append_table_rows(moduli, lead, "moduli", a.table("moduli"));
         break;
       }
       case StageKind::moduli_vs_stress: {

@@ -62,6 +62,22 @@ TEST_F(Export, NoTableHasAnEmptyCell) {
             (std::vector<std::string>{"seed", "friction", "axis"}));
 }
 
+TEST_F(Export, ModuliCarryBothShearReadings) {
+  // The default reads Eq. (7)'s strain as an engineering shear strain (G = slope); the printed
+  // reading (G = slope / 2) is exported beside it.
+  const test::Csv t = test::read_csv(out_ + "/moduli_vs_stress.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (const auto& row : t.rows) {
+    const double g = std::stod(row.at(t.column("shear_modulus_Pa")));
+    const double g_other = std::stod(row.at(t.column("shear_modulus_other_shear_reading_Pa")));
+    const double k = std::stod(row.at(t.column("bulk_Pa")));
+    const double k_other = std::stod(row.at(t.column("bulk_other_shear_reading_Pa")));
+    EXPECT_NEAR(g_other, 0.5 * g, 1e-9 * g);
+    // K = M - 4G/3 with one M: halving G raises K by 2G/3.
+    EXPECT_NEAR(k_other - k, 2.0 * g / 3.0, 1e-6 * k);
+  }
+}
+
 TEST_F(Export, SamplesCarryHeightMassAndWallStresses) {
   const test::Csv t = test::read_csv(out_ + "/samples.csv");
   ASSERT_EQ(t.rows.size(), 2u);
