@@ -25,6 +25,8 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# Header-only: Boost.Math for the Student's t quantile of the fitted exponents.
+find_package(Boost 1.74 REQUIRED CONFIG)
 
 # Every grainsweep target gets the same warnings and architecture flags.
 add_library(grainsweep_options INTERFACE)

@@ -4,7 +4,7 @@
 set -euo pipefail
 # python3-matplotlib and python3-numpy: `grainsweep report` draws its figures with them.
 packages=(cmake g++ make libtbb-dev libeigen3-dev libhdf5-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
+  libboost-dev libgtest-dev libbenchmark-dev python3-matplotlib python3-numpy)
 if [ "${GRAINSWEEP_WITH_LIGGGHTS:-0}" = 1 ]; then packages+=(liggghts openmpi-bin); fi
 # A one-machine Slurm for the cluster test (scripts/local-slurm.sh starts it by hand, with its
 # own configuration). Not by default: on a machine that runs systemd, the packages enable their

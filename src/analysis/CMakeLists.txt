@@ -13,6 +13,7 @@ add_library(grainsweep_analysis STATIC
   mode_tracking.cpp
   softening.cpp
   hertz_scaling.cpp
+  line_fit.cpp
   moduli.cpp
   student_t.cpp
   power_law.cpp
@@ -20,4 +21,5 @@ add_library(grainsweep_analysis STATIC
   json.cpp
   columns.cpp
 )
-target_link_libraries(grainsweep_analysis PUBLIC grainsweep_core nlohmann_json::nlohmann_json)
+target_link_libraries(grainsweep_analysis PUBLIC grainsweep_core nlohmann_json::nlohmann_json
+                      PRIVATE Boost::headers)

@@ -6,46 +6,10 @@
 #include <vector>
 
 #include "analysis/checks.hpp"
+#include "analysis/line_fit.hpp"
 #include "core/error.hpp"
 
 namespace gs::analysis {
-namespace {
-
-struct Line {
-  double slope, intercept, slope_var, r2;
-};
-
-/// Least squares on centred sums; returns nothing if x has no spread.
-std::optional<Line> fit_line(std::span<const double> x, std::span<const double> y,
-                             const std::vector<std::size_t>* subset = nullptr) {
-  const std::size_t n = subset ? subset->size() : x.size();
-  if (n < 2) return std::nullopt;
-  auto at = [&](std::size_t k) { return subset ? (*subset)[k] : k; };
-  double mx = 0.0, my = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    mx += x[at(k)];
-    my += y[at(k)];
-  }
-  mx /= static_cast<double>(n);
-  my /= static_cast<double>(n);
-  double sxx = 0.0, sxy = 0.0, syy = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double dx = x[at(k)] - mx, dy = y[at(k)] - my;
-    sxx += dx * dx;
-    sxy += dx * dy;
-    syy += dy * dy;
-  }
-  if (!(sxx > 0.0)) return std::nullopt;
-  Line l;
-  l.slope = sxy / sxx;
-  l.intercept = my - l.slope * mx;
-  const double rss = std::max(0.0, syy - l.slope * sxy);
-  l.slope_var = n > 2 ? rss / static_cast<double>(n - 2) / sxx : 0.0;
-  l.r2 = syy > 0.0 ? 1.0 - rss / syy : 1.0;
-  return l;
-}
-
-}  // namespace
 
 CycleFit fit_cycle(const StressStrainCycle& cycle) {
   detail::require_same_size(cycle.strain, "The cycle's strain array", cycle.stress,
@@ -64,8 +28,8 @@ CycleFit fit_cycle(const StressStrainCycle& cycle) {
   out.samples = cycle.strain.size();
   out.slope = line->slope;
   out.intercept = line->intercept;
-  out.slope_stderr = std::sqrt(line->slope_var);
-  out.r_squared = line->r2;
+  out.slope_stderr = std::sqrt(line->slope_variance);
+  out.r_squared = line->r_squared;
 
   // A sample belongs to the branch of the strain step that leads into it.
   std::vector<std::size_t> rising, falling;

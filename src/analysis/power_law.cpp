@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "analysis/checks.hpp"
+#include "analysis/line_fit.hpp"
 #include "analysis/student_t.hpp"
 #include "core/error.hpp"
 
@@ -23,37 +24,22 @@ PowerLawFit fit_power_law(std::span<const double> x, std::span<const double> y, 
   }
   const std::size_t n = x.size();
   std::vector<double> lx(n), ly(n);
-  double mx = 0.0, my = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     lx[i] = std::log(x[i]);
     ly[i] = std::log(y[i]);
-    mx += lx[i];
-    my += ly[i];
   }
-  mx /= static_cast<double>(n);
-  my /= static_cast<double>(n);
-  double sxx = 0.0, sxy = 0.0, syy = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sxx += (lx[i] - mx) * (lx[i] - mx);
-    sxy += (lx[i] - mx) * (ly[i] - my);
-    syy += (ly[i] - my) * (ly[i] - my);
-  }
-  if (!(sxx > 0.0)) {
+  const std::optional<LineFit> line = fit_line(lx, ly);
+  if (!line) {
     throw InputError(msg("All ", n, " abscissae equal ", x[0],
                          "; a power law needs at least two distinct x values."));
   }
   PowerLawFit out;
   out.samples = n;
   out.confidence = confidence;
-  out.exponent = sxy / sxx;
-  out.prefactor = std::exp(my - out.exponent * mx);
-  double rss = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r = ly[i] - (my + out.exponent * (lx[i] - mx));
-    rss += r * r;
-  }
-  out.r_squared = syy > 0.0 ? 1.0 - rss / syy : 1.0;
-  out.exponent_stderr = std::sqrt(rss / static_cast<double>(n - 2) / sxx);
+  out.exponent = line->slope;
+  out.prefactor = std::exp(line->intercept);
+  out.r_squared = line->r_squared;
+  out.exponent_stderr = std::sqrt(line->slope_variance);
   const double t = student_t_quantile(0.5 * (1.0 + confidence), static_cast<double>(n - 2));
   out.exponent_low = out.exponent - t * out.exponent_stderr;
   out.exponent_high = out.exponent + t * out.exponent_stderr;

@@ -1,6 +1,6 @@
 // Acceptance: src/analysis depends on nothing in the DEM code. Every include in the library
-// must be a standard, Eigen or nlohmann header or one of analysis/ and core/, and the CMake
-// target may link only grainsweep_core and nlohmann_json.
+// must be a standard, Eigen, nlohmann or Boost.Math header or one of analysis/ and core/, and
+// the CMake target may link only grainsweep_core, nlohmann_json and Boost's headers.
 
 #include <gtest/gtest.h>
 
@@ -40,7 +40,7 @@ TEST(Dependencies, AnalysisIncludesOnlyAnalysisAndCore) {
     for (std::sregex_iterator it(text.begin(), text.end(), angled), end; it != end; ++it) {
       const std::string inc = (*it)[1];
       EXPECT_TRUE(inc.find('/') == std::string::npos || inc.rfind("Eigen/", 0) == 0 ||
-                  inc.rfind("nlohmann/", 0) == 0)
+                  inc.rfind("nlohmann/", 0) == 0 || inc.rfind("boost/math/", 0) == 0)
           << entry.path().filename() << " includes <" << inc << ">";
     }
   }
@@ -55,7 +55,7 @@ TEST(Dependencies, AnalysisTargetLinksOnlyCoreAndJson) {
   std::istringstream words(m[1].str());
   for (std::string w; words >> w;) {
     EXPECT_TRUE(w == "PUBLIC" || w == "PRIVATE" || w == "INTERFACE" || w == "grainsweep_core" ||
-                w == "nlohmann_json::nlohmann_json")
+                w == "nlohmann_json::nlohmann_json" || w == "Boost::headers")
         << "grainsweep_analysis links " << w;
   }
 }
