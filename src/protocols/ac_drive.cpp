@@ -268,11 +268,8 @@ WindowStress window_stress(const std::vector<Real>& v, std::size_t count, std::s
   return w;
 }
 
-/// One drive of N periods from the stepper's state, measured over its last N' periods.
-AcStepRecord drive_step(dem::Stepper& stepper, const AcStepParams& p, Real period_steps,
-                        StageContext& ctx) {
-  dem::DemState& s = stepper.state();
-  const Real dt = s.settings.dt;
+/// A record holding what the step was asked to do, before it is driven.
+AcStepRecord planned_record(const AcStepParams& p) {
   AcStepRecord r;
   r.stress = p.stress;
   r.omega = p.omega;
@@ -280,6 +277,15 @@ AcStepRecord drive_step(dem::Stepper& stepper, const AcStepParams& p, Real perio
   r.periods = p.periods;
   r.averaging_periods = p.averaging_periods;
   r.samples_per_period = p.samples_per_period;
+  return r;
+}
+
+/// One drive of N periods from the stepper's state, measured over its last N' periods.
+AcStepRecord drive_step(dem::Stepper& stepper, const AcStepParams& p, Real period_steps,
+                        StageContext& ctx) {
+  dem::DemState& s = stepper.state();
+  const Real dt = s.settings.dt;
+  AcStepRecord r = planned_record(p);
   const Real bottom_start = s.walls[0].y;
   set_bottom_law(s, p, p.boundary.kind, period_steps);
   s.walls[1].normal_law = dem::SineLaw{s.walls[1].y, p.amplitude, p.omega, s.time, 0.0};
@@ -332,13 +338,7 @@ AcStepRecord run_ac_step(dem::Stepper& stepper, const AcStepParams& p, StageCont
   const std::int64_t first_step = s.step;
   const Real period_steps = 2 * std::numbers::pi / p.omega / s.settings.dt;
   if (!s.forces_valid) stepper.evaluate_forces();
-  AcStepRecord r;
-  r.stress = p.stress;
-  r.omega = p.omega;
-  r.amplitude = p.amplitude;
-  r.periods = p.periods;
-  r.averaging_periods = p.averaging_periods;
-  r.samples_per_period = p.samples_per_period;
+  AcStepRecord r = planned_record(p);
 
   s.walls[1].normal_law = dem::FixedLaw{};
   if (p.boundary.kind == BottomBoundary::fixed && p.boundary.settle_periods > 0) {

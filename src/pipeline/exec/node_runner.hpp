@@ -32,7 +32,7 @@ NodeReport compute_node(const Campaign& campaign, std::size_t k, CacheStore& sto
 /// digits, matching one node). Throws gs::InputError listing near labels when none matches.
 std::size_t resolve_node(const Campaign& campaign, const std::string& name);
 
-/// "2026-12-17T02:48:50Z".
+/// The current UTC time in ISO 8601 to the second, as YYYY-MM-DDThh:mm:ssZ.
 std::string utc_now();
 
 }  // namespace gs::pipeline

@@ -28,8 +28,7 @@ struct Outcome {
 };
 
 /// Runs the binary with `args`, killing it (and reporting a time-out) after `limit_s`.
-Outcome run_cli(const std::vector<std::string>& args, const std::string& dir,
-                double limit_s = 20) {
+Outcome run_cli(const std::vector<std::string>& args, const std::string& dir, double limit_s = 20) {
   const std::string log = dir + "/cli-log.txt";
   fs::remove(log);
   Outcome out;
