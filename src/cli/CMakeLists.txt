@@ -5,7 +5,7 @@ configure_file(embedded_defaults.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cl
 
 add_executable(grainsweep main.cpp option_checks.cpp stop_signals.cpp scene_command.cpp bench_command.cpp bench_kernel.cpp
   import_command.cpp protocol_command.cpp run_command.cpp slurm_options.cpp node_command.cpp
-  workflow_commands.cpp report_command.cpp version.cpp)
+  workflow_commands.cpp report_command.cpp accuracy_command.cpp version.cpp)
 target_include_directories(grainsweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(grainsweep PRIVATE grainsweep_io grainsweep_protocols grainsweep_analysis
   grainsweep_build_info CLI11::CLI11)

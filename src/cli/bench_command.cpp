@@ -1,5 +1,6 @@
 #include "cli/bench_command.hpp"
 
+#include "cli/accuracy_command.hpp"
 #include "cli/bench_kernel.hpp"
 
 #include <chrono>
@@ -162,6 +163,7 @@ int run_bench(const RunOptions& o) {
 void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "Stepper benchmark on a dense packed scene");
   bench->require_subcommand(1);
+  add_accuracy_command(*bench);
 
   auto p = std::make_shared<PrepareOptions>();
   CLI::App* prep = bench->add_subcommand("prepare", "Build and save the dense benchmark packing");

@@ -5,11 +5,16 @@ if(NOT TARGET grainsweep_analysis)
   return()
 endif()
 
-# The default campaign, embedded so that `grainsweep run` works without a file.
+# The default campaign and the quick accuracy check, embedded so that `grainsweep run` and
+# `grainsweep bench accuracy --quick` work without a file.
 set(GS_DEMO_WORKFLOW ${PROJECT_SOURCE_DIR}/workflows/demo.json)
+set(GS_ACCURACY_QUICK_WORKFLOW ${PROJECT_SOURCE_DIR}/workflows/accuracy-quick.json)
 file(READ ${GS_DEMO_WORKFLOW} GS_DEMO_WORKFLOW_JSON)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_DEMO_WORKFLOW})
-configure_file(embedded_demo.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pipeline/embedded_demo.hpp @ONLY)
+file(READ ${GS_ACCURACY_QUICK_WORKFLOW} GS_ACCURACY_QUICK_WORKFLOW_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_DEMO_WORKFLOW}
+  ${GS_ACCURACY_QUICK_WORKFLOW})
+configure_file(embedded_workflows.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/pipeline/embedded_workflows.hpp @ONLY)
 
 # The report's plotting script, embedded so that `grainsweep report` works from any build.
 set(GS_PLOT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py)
@@ -18,7 +23,14 @@ string(FIND "${GS_PLOT_SCRIPT_TEXT}" ")gspy\"" GS_PLOT_SCRIPT_DELIMITER)
 if(NOT GS_PLOT_SCRIPT_DELIMITER EQUAL -1)
   message(FATAL_ERROR "${GS_PLOT_SCRIPT} contains the raw-string delimiter )gspy\"")
 endif()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_PLOT_SCRIPT})
+set(GS_ACCURACY_PLOT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_accuracy.py)
+file(READ ${GS_ACCURACY_PLOT_SCRIPT} GS_ACCURACY_PLOT_SCRIPT_TEXT)
+string(FIND "${GS_ACCURACY_PLOT_SCRIPT_TEXT}" ")gspy\"" GS_ACCURACY_PLOT_DELIMITER)
+if(NOT GS_ACCURACY_PLOT_DELIMITER EQUAL -1)
+  message(FATAL_ERROR "${GS_ACCURACY_PLOT_SCRIPT} contains the raw-string delimiter )gspy\"")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_PLOT_SCRIPT}
+  ${GS_ACCURACY_PLOT_SCRIPT})
 configure_file(embedded_plot_script.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/pipeline/embedded_plot_script.hpp @ONLY)
 
@@ -53,6 +65,7 @@ add_library(grainsweep_pipeline STATIC
   exec/slurm_executor.cpp
   exec/executor.cpp
   exec/console_observer.cpp
+  report/accuracy.cpp
   report/csv_table.cpp
   report/status.cpp
   report/export.cpp

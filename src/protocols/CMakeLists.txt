@@ -1,5 +1,6 @@
 add_library(grainsweep_protocols STATIC
   ac_drive.cpp
+  frequency_plan.cpp
   packing.cpp
   preparation.cpp
   quasistatic.cpp

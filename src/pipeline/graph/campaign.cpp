@@ -163,7 +163,7 @@ Campaign expand(const Workflow& w) {
             NodeCoordinates at{sw.name, seed, sigma, amplitude, mu};
             const std::string where = sw.name + "/" + s + "/" + stress_label(sigma) +
                                       "/A=" + g(amplitude) + "/mu=" + g(mu);
-            params::Sweep sp{sw.step, sw.omegas, mu, sw.series, sw.dt};
+            params::Sweep sp{sw.step, sw.omegas, mu, sw.series, sw.dt, sw.refinement};
             sp.step.stress = sigma;
             sp.step.amplitude = amplitude;
             const std::size_t sweep =

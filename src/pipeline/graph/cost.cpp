@@ -1,5 +1,6 @@
 #include "pipeline/graph/cost.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -39,9 +40,24 @@ std::int64_t cycle_steps(const protocols::CycleParams& c, const protocols::Packi
 }
 
 std::int64_t sweep_steps(const params::Sweep& s, Real dt) {
+  // A steady-state end can stop a step once both compared windows and N' are behind it: the
+  // estimate takes that least length, so it is a lower bound for such sweeps.
+  const protocols::SteadyStateEnd& e = s.step.steady_state;
+  const Real periods =
+      e.enabled
+          ? std::min(s.step.periods,
+                     std::max({e.min_periods, s.step.averaging_periods, 2 * e.window_periods}))
+          : s.step.periods;
   std::int64_t steps = 0;
-  for (Real omega : s.omegas)
-    steps += std::llround(Real(s.step.periods) * 2 * std::numbers::pi / omega / dt);
+  for (Real omega : s.omegas) steps += std::llround(periods * 2 * std::numbers::pi / omega / dt);
+  const protocols::RefinementSettings& r = s.refinement;
+  if (r.enabled && s.omegas.size() > 1) {
+    // Assumed: the first two modes are refined on every level, each over a window of
+    // 2 half_width factor steps, at the grid's geometric-mean frequency.
+    const Real mid = std::sqrt(s.omegas.front() * s.omegas.back());
+    const Real window_steps = 2.0 * r.half_width * r.factor * r.max_levels * 2.0;
+    steps += std::llround(window_steps * periods * 2 * std::numbers::pi / mid / dt);
+  }
   return steps;
 }
 

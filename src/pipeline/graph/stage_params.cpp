@@ -180,7 +180,35 @@ protocols::CycleParams cycle_from_json(const Json& j) {
   return p;
 }
 
-Json sweep_to_json(const Sweep& s) {
+Json refinement_to_json(const protocols::RefinementSettings& r) {
+  return {{"enabled", r.enabled},
+          {"tolerance", r.tolerance},
+          {"factor", r.factor},
+          {"max_levels", r.max_levels},
+          {"half_width", r.half_width},
+          {"min_relative_prominence", r.min_relative_prominence},
+          {"fit_level", r.fit_level},
+          {"fit_half_window", r.fit_half_window},
+          {"min_fit_points", r.min_fit_points}};
+}
+
+protocols::RefinementSettings refinement_from_json(const Json& j) {
+  protocols::RefinementSettings r;
+  r.enabled = j.at("enabled");
+  r.tolerance = j.at("tolerance");
+  r.factor = j.at("factor");
+  r.max_levels = j.at("max_levels");
+  r.half_width = j.at("half_width");
+  r.min_relative_prominence = j.at("min_relative_prominence");
+  r.fit_level = j.at("fit_level");
+  r.fit_half_window = j.at("fit_half_window");
+  r.min_fit_points = j.at("min_fit_points");
+  return r;
+}
+
+namespace {
+
+Json sweep_fixed_plan_json(const Sweep& s) {
   const protocols::AcStepParams& p = s.step;
   return {{"stress", p.stress},
           {"amplitude", p.amplitude},
@@ -211,6 +239,14 @@ Json sweep_to_json(const Sweep& s) {
           {"friction", s.friction},
           {"dt", s.dt},
           {"series", s.series == SeriesStorage::window ? "window" : "full"}};
+}
+
+}  // namespace
+
+Json sweep_to_json(const Sweep& s) {
+  Json j = sweep_fixed_plan_json(s);
+  if (s.refinement.enabled) j["refinement"] = refinement_to_json(s.refinement);
+  return j;
 }
 
 Sweep sweep_from_json(const Json& j) {
@@ -245,6 +281,7 @@ Sweep sweep_from_json(const Json& j) {
   s.friction = j.at("friction");
   s.dt = j.at("dt");
   s.series = j.at("series") == "full" ? SeriesStorage::full : SeriesStorage::window;
+  if (j.contains("refinement")) s.refinement = refinement_from_json(j.at("refinement"));
   return s;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pipeline/workflow/workflow.hpp"
+#include "protocols/frequency_plan.hpp"
 
 namespace gs::pipeline::params {
 
@@ -35,9 +36,16 @@ struct Sweep {
   Real friction = 0.22;
   SeriesStorage series = SeriesStorage::window;
   Real dt = 0;  ///< time step of the sweep [s]; 0: the prepared sample's
+  /// Off: `omegas` is the whole plan. On: `omegas` is the coarse grid it refines.
+  protocols::RefinementSettings refinement;
 };
+/// A fixed plan's parameters carry no refinement entry, so its cache key is the one it had
+/// before plans could be refined.
 Json sweep_to_json(const Sweep& s);
 Sweep sweep_from_json(const Json& j);
+
+Json refinement_to_json(const protocols::RefinementSettings& r);
+protocols::RefinementSettings refinement_from_json(const Json& j);
 
 Json peaks_to_json(const analysis::PeakOptions& p);
 analysis::PeakOptions peaks_from_json(const Json& j);

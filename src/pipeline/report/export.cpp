@@ -262,6 +262,12 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         digest_tables(a, h);
         sweeps[n.label] = {{"series_sha256", to_hex(h.digest())},
                            {"final_state_sha256", state_digest(load_entry_state(store, n.key))}};
+        if (a.summary.contains("cost")) {
+          // What the sweep cost, less its wall time: an export is the same bytes on every run.
+          Json cost = a.summary.at("cost");
+          cost.erase("wall_seconds");
+          sweeps[n.label]["cost"] = cost;
+        }
         sweep_steps[k] = a.table("steps");
         if (workflow.outputs.snapshot_sweep_end) {
           const std::string snap = dir + "/snapshots/" + file_stem(n.label);

@@ -12,6 +12,7 @@
 #include "pipeline/stages/state_files.hpp"
 #include "pipeline/stages/sweep_records.hpp"
 #include "protocols/ac_drive.hpp"
+#include "protocols/frequency_plan.hpp"
 #include "protocols/packing.hpp"
 #include "protocols/preparation.hpp"
 #include "protocols/quasistatic.hpp"
@@ -187,28 +188,49 @@ StageResult run_cycle_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
 StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& env,
                             const std::string& staging) {
   const params::Sweep sw = params::sweep_from_json(node.params);
+  const protocols::FrequencyPlan plan(sw.omegas, sw.refinement);
   const int every = std::max(1, node.runtime.value("checkpoint_every", 1));
   const std::string partial = env.store.partial_dir(node.key);
-  const std::size_t n = sw.omegas.size();
-  // Planned steps per frequency, for the progress fraction.
-  std::vector<double> weight(n);
+  // The grid's planned steps per frequency, for the progress fraction (refinements add to it).
   double total_weight = 0;
-  for (std::size_t k = 0; k < n; ++k) total_weight += weight[k] = sw.step.periods / sw.omegas[k];
+  for (Real w : sw.omegas) total_weight += sw.step.periods / w;
+  auto restart_file = [&](std::size_t k) { return partial + "/" + msg("state_", k, ".h5"); };
+  auto step_file = [&](std::size_t k) { return partial + "/" + msg("step_", k, ".h5"); };
+  auto entry_state = [&] {
+    dem::DemState s = load_entry_state(env.store, c.nodes[node.inputs.at(0)].key);
+    protocols::override_friction(s, sw.friction);
+    if (sw.dt > 0) s.settings.dt = sw.dt;
+    return s;
+  };
+
+  // Only a refined plan looks at the responses; a fixed one never fits them here.
+  auto local_strain_of = [&](const protocols::AcStepRecord& r) {
+    return plan.keeps_restart_states() ? step_local_strain(r) : 0.0;
+  };
 
   StageResult result;
   dem::DemState state;
-  std::vector<protocols::AcStepRecord> records;
+  std::vector<protocols::AcStepRecord> records;  // in the order executed
+  std::vector<protocols::ExecutedStep> executed;
   std::vector<std::string> record_sums;
-  std::size_t next = 0;
+  auto add_executed = [&](const protocols::AcStepRecord& r) {
+    const std::optional<protocols::PlannedStep> planned = plan.next(executed);
+    if (!planned || planned->omega != r.omega)
+      throw InputError(msg("step ", executed.size(), " of ", node.label, " (omega = ", r.omega,
+                           ") is not the step its frequency plan asks for"));
+    executed.push_back({r.omega, local_strain_of(r), planned->level});
+  };
   if (auto cp = load_checkpoint(env.store, node.key, env.warn)) {
     const std::size_t done = cp->extra.at("next_step").get<std::size_t>();
     const auto sums = cp->extra.at("record_sha256").get<std::vector<std::string>>();
     bool ok = sums.size() == done;
     for (std::size_t k = 0; ok && k < done; ++k) {
-      const std::string file = partial + "/" + msg("step_", k, ".h5");
       try {
-        ok = sha256_file_hex(file) == sums[k];
-        if (ok) records.push_back(step_from_artifact(read_artifact_file(file)));
+        ok = sha256_file_hex(step_file(k)) == sums[k];
+        if (ok) {
+          records.push_back(step_from_artifact(read_artifact_file(step_file(k))));
+          add_executed(records.back());
+        }
       } catch (const InputError&) {
         ok = false;
       }
@@ -216,7 +238,6 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
     if (ok) {
       state = std::move(cp->state);
       record_sums = sums;
-      next = done;
       result.resumed = true;
     } else {
       if (env.warn)
@@ -224,18 +245,14 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
                      " do not match its checkpoint; the sweep restarts"));
       env.store.remove_partial(node.key);
       records.clear();
+      executed.clear();
     }
-  }
-  if (!result.resumed) {
-    state = load_entry_state(env.store, c.nodes[node.inputs.at(0)].key);
-    protocols::override_friction(state, sw.friction);
-    if (sw.dt > 0) state.settings.dt = sw.dt;
   }
   std::filesystem::create_directories(partial);
 
   double done_weight = 0;
-  for (std::size_t k = 0; k < next; ++k) done_weight += weight[k];
-  std::size_t last_checkpoint = next;
+  for (const protocols::AcStepRecord& r : records) done_weight += r.periods / r.omega;
+  std::size_t last_checkpoint = records.size();
   std::optional<dem::DemState> boundary;  // state after the last finished step, if not on disk
   auto checkpoint = [&](const dem::DemState& s, std::size_t steps_done) {
     save_checkpoint(env.store, node.key, s,
@@ -245,28 +262,41 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
                                                record_sums.begin() + std::ptrdiff_t(steps_done))}},
                     {{"stage", "sweep"},
                      {"steps_done", steps_done},
-                     {"steps_total", n},
+                     {"steps_total", std::max(steps_done, plan.grid_size())},
                      {"simulated_time", s.time},
                      {"step", s.step}});
     last_checkpoint = steps_done;
   };
-  const Real start_time = state.time;
-  dem::Stepper stepper(state, env.threads);  // one stepper for the whole chain of steps
-  for (std::size_t k = next; k < n; ++k) {
+  std::optional<dem::Stepper> stepper;  // one stepper per upward chain of steps
+  if (result.resumed) stepper.emplace(state, env.threads);
+  std::optional<Real> start_time;  // simulated time where this run of the stage began
+  if (result.resumed) start_time = state.time;
+  while (const std::optional<protocols::PlannedStep> planned = plan.next(executed)) {
+    const std::size_t k = executed.size();
+    if (planned->start.from != protocols::StepStart::From::previous || !stepper) {
+      stepper.reset();
+      state = planned->start.from == protocols::StepStart::From::step
+                  ? io::read_checkpoint(restart_file(planned->start.index))
+                  : entry_state();
+      stepper.emplace(state, env.threads);
+    }
+    if (!start_time) start_time = state.time;
     protocols::AcStepParams p = sw.step;
-    p.omega = sw.omegas[k];
+    p.omega = planned->omega;
     const std::int64_t steps_before = state.step;
+    const double weight = p.periods / p.omega;
     auto wall0 = Clock::now();
     ContextBridge bridge(env, [&](const protocols::StageProgress& pr) {
       if (env.progress) {
         const double secs = seconds_since(wall0);
-        env.progress({(done_weight + pr.fraction * weight[k]) / total_weight,
-                      state.time - start_time,
-                      secs > 0 ? double(state.step - steps_before) / secs : 0,
-                      msg("omega ", k + 1, "/", n)});
+        env.progress(
+            {std::min(1.0, (done_weight + pr.fraction * weight) / total_weight),
+             state.time - *start_time, secs > 0 ? double(state.step - steps_before) / secs : 0,
+             planned->level == 0 ? msg("omega ", k + 1, "/", plan.grid_size())
+                                 : msg("refining ", planned->level, ": omega ", planned->omega)});
       }
     });
-    protocols::AcStepRecord r = protocols::run_ac_step(stepper, p, bridge.context);
+    protocols::AcStepRecord r = protocols::run_ac_step(*stepper, p, bridge.context);
     result.steps += state.step - steps_before;
     if (bridge.stop.load()) {
       // The step is incomplete: it is recomputed from the last finished one after a restart.
@@ -275,28 +305,34 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
       return result;
     }
     trim_record(r, sw.series);
-    const std::string file = partial + "/" + msg("step_", k, ".h5");
-    write_artifact_file(file, step_artifact(r));
+    write_artifact_file(step_file(k), step_artifact(r));
+    if (plan.keeps_restart_states()) io::write_checkpoint(restart_file(k), state, Json::object());
     record_sums.resize(k);
-    record_sums.push_back(sha256_file_hex(file));
+    record_sums.push_back(sha256_file_hex(step_file(k)));
+    executed.push_back({r.omega, local_strain_of(r), planned->level});
     records.push_back(std::move(r));
-    done_weight += weight[k];
-    if ((k + 1 - last_checkpoint) >= std::size_t(every) || k + 1 == n) {
+    done_weight += weight;
+    const bool last = !plan.next(executed);
+    if ((k + 1 - last_checkpoint) >= std::size_t(every) || last) {
       checkpoint(state, k + 1);
       boundary.reset();
     } else {
       boundary = state;
     }
-    if (env.interrupted() && k + 1 < n) {
+    if (env.interrupted() && !last) {
       if (boundary && last_checkpoint < k + 1) checkpoint(*boundary, k + 1);
       result.status = StageStatus::interrupted;
       return result;
     }
   }
+  // The spectrum is made of the steps no refinement superseded, by increasing frequency.
+  const std::vector<std::size_t> accepted = plan.accepted(executed);
+  std::vector<protocols::AcStepRecord> spectrum_steps;
+  for (std::size_t a : accepted) spectrum_steps.push_back(records[a]);
   std::int64_t unconfined = 0;
-  for (const protocols::AcStepRecord& r : records) unconfined += r.confined ? 0 : 1;
+  for (const protocols::AcStepRecord& r : spectrum_steps) unconfined += r.confined ? 0 : 1;
   if (unconfined > 0 && env.warn)
-    env.warn(msg(node.label, ": ", unconfined, " of ", records.size(),
+    env.warn(msg(node.label, ": ", unconfined, " of ", spectrum_steps.size(),
                  " frequency steps lost their confinement (bottom-wall mean stress further than ",
                  sw.step.confinement_tolerance * 100,
                  " % from sigma); the peak search leaves them out"));
@@ -309,8 +345,24 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
                {"periods", sw.step.periods},
                {"averaging_periods", sw.step.averaging_periods},
                {"samples_per_period", sw.step.samples_per_period},
-               {"series", sw.series == SeriesStorage::window ? "window" : "full"}};
-  write_artifact_file(staging + "/" + kDataFile, sweep_artifact(records, meta));
+               {"series", sw.series == SeriesStorage::window ? "window" : "full"},
+               {"cost", sweep_cost(records, executed, state.settings.dt, spectrum_steps.size())}};
+  if (plan.keeps_restart_states()) {
+    meta["refinement"] = params::refinement_to_json(sw.refinement);
+    std::vector<Real> omegas;
+    std::vector<int> levels;
+    for (const protocols::ExecutedStep& e : executed) {
+      omegas.push_back(e.omega);
+      levels.push_back(e.level);
+    }
+    meta["executed_omegas"] = omegas;
+    meta["executed_levels"] = levels;
+  }
+  write_artifact_file(staging + "/" + kDataFile, sweep_artifact(spectrum_steps, meta));
+  // The sweep ends where its spectrum ends: at the top of its range, not at the end of the last
+  // refinement window.
+  if (plan.keeps_restart_states() && !accepted.empty() && accepted.back() + 1 != records.size())
+    state = io::read_checkpoint(restart_file(accepted.back()));
   write_final_state(staging, state);
   return result;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "analysis/local_strain.hpp"
 #include "core/error.hpp"
 
 namespace gs::pipeline {
@@ -189,6 +190,43 @@ AcStepRecord sweep_step(const Artifact& sweep, std::size_t k) {
   const auto rows = std::size_t(column(steps, "rows").at(k));
   series_from_table(sweep.table("series"), first, rows, r);
   return r;
+}
+
+double step_local_strain(const AcStepRecord& r) {
+  analysis::OscillationOptions opt;
+  opt.samples_per_period = std::size_t(r.samples_per_period);
+  opt.periods_averaged = std::size_t(r.averaging_periods);
+  opt.t0 = r.time.empty() ? 0.0 : r.time.front() - r.start_time;
+  return analysis::local_strain(r.layer_height, r.omega, opt).amplitude;
+}
+
+nlohmann::json sweep_cost(const std::vector<AcStepRecord>& records,
+                          const std::vector<protocols::ExecutedStep>& executed, double dt,
+                          std::size_t spectrum_steps) {
+  std::vector<std::int64_t> steps_per_level, dem_per_level;
+  std::int64_t dem_steps = 0, periods = 0;
+  double wall = 0;
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const auto level = std::size_t(k < executed.size() ? executed[k].level : 0);
+    if (steps_per_level.size() <= level) {
+      steps_per_level.resize(level + 1, 0);
+      dem_per_level.resize(level + 1, 0);
+    }
+    ++steps_per_level[level];
+    dem_per_level[level] += records[k].dem_steps;
+    dem_steps += records[k].dem_steps;
+    periods += records[k].periods;
+    wall += records[k].wall_seconds;
+  }
+  return {{"executed_steps", records.size()},
+          {"spectrum_steps", spectrum_steps},
+          {"dem_steps", dem_steps},
+          {"dt", dt},
+          {"simulated_time", double(dem_steps) * dt},
+          {"periods", periods},
+          {"wall_seconds", wall},
+          {"steps_per_level", steps_per_level},
+          {"dem_steps_per_level", dem_per_level}};
 }
 
 }  // namespace gs::pipeline

@@ -9,6 +9,7 @@
 #include "pipeline/store/artifact.hpp"
 #include "pipeline/workflow/workflow.hpp"
 #include "protocols/ac_drive.hpp"
+#include "protocols/frequency_plan.hpp"
 
 namespace gs::pipeline {
 
@@ -22,6 +23,16 @@ protocols::AcStepRecord step_from_artifact(const Artifact& a);
 /// The finished sweep's artifact (summary `meta` merged in).
 Artifact sweep_artifact(const std::vector<protocols::AcStepRecord>& records,
                         const nlohmann::json& meta);
+
+/// The probe layer's ε_local amplitude of one step (the spectrum's default fit: fundamental only,
+/// trimmed edges), which is what a refined frequency plan looks for peaks in.
+double step_local_strain(const protocols::AcStepRecord& record);
+
+/// What a sweep cost: steps executed (superseded refinements included), the DEM steps, the
+/// simulated time at time step `dt` [s], the periods driven and the wall time, per plan level.
+nlohmann::json sweep_cost(const std::vector<protocols::AcStepRecord>& executed_records,
+                          const std::vector<protocols::ExecutedStep>& executed, double dt,
+                          std::size_t spectrum_steps);
 
 /// One step's record back from a sweep artifact.
 protocols::AcStepRecord sweep_step(const Artifact& sweep, std::size_t step);

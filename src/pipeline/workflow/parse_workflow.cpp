@@ -357,6 +357,23 @@ SweepSpec parse_sweep(JsonReader& r, const SampleSpec& samples, const dem::Mater
     e.tolerance = ss->number("tolerance", e.tolerance, 1e-6, 1.0);
     ss->finish();
   }
+  if (auto rf = r.object("refinement")) {
+    protocols::RefinementSettings& f = s.refinement;
+    f.enabled = rf->boolean("enabled", true);
+    f.tolerance = rf->number("tolerance", f.tolerance, 1e-6, 0.5);
+    f.factor = int(rf->integer("factor", f.factor, 2, 1000));
+    f.max_levels = int(rf->integer("max_levels", f.max_levels, 1, 10));
+    f.half_width = int(rf->integer("half_width", f.half_width, 1, 1000));
+    f.min_relative_prominence =
+        rf->number("min_relative_prominence", f.min_relative_prominence, 0.0, 1.0);
+    f.fit_level = rf->number("fit_level", f.fit_level, 0.0, 1.0);
+    f.fit_half_window = int(rf->integer("fit_half_window", f.fit_half_window, 2, 100000));
+    f.min_fit_points = int(rf->integer("min_fit_points", f.min_fit_points, 5, 100000));
+    rf->finish();
+    if (f.enabled && s.omegas.size() < 5)
+      r.fail("frequencies", msg(s.omegas.size(), " frequencies"),
+             "at least 5 for a refined plan (its coarse grid must show a peak's top)");
+  }
   s.series = r.choice("series", {"window", "full"}, "window") == "full" ? SeriesStorage::full
                                                                         : SeriesStorage::window;
   s.checkpoint_every = int(r.integer("checkpoint_every", s.checkpoint_every, 1, 100000000));

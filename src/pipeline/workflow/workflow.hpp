@@ -13,6 +13,7 @@
 #include "analysis/peaks.hpp"
 #include "analysis/softening.hpp"
 #include "protocols/ac_drive.hpp"
+#include "protocols/frequency_plan.hpp"
 #include "protocols/packing.hpp"
 #include "protocols/preparation.hpp"
 #include "protocols/quasistatic.hpp"
@@ -58,6 +59,8 @@ struct SweepSpec {
   SeriesStorage series = SeriesStorage::window;
   Real dt = 0;               ///< the sweep's time step [s]; 0: the sample's (integration.dt)
   int checkpoint_every = 1;  ///< frequency steps between checkpoints
+  /// Off: `omegas` is the plan. On: `omegas` is a coarse grid refined around each resonance.
+  protocols::RefinementSettings refinement;
 };
 
 enum class StrainAxisChoice { local_strain, drive_strain };

@@ -18,6 +18,13 @@ struct LoadedWorkflow {
 /// the file name, on any problem; nothing is written.
 LoadedWorkflow load_campaign(const std::string& file);
 
+/// The same from a workflow's JSON text (an embedded workflow); `source` names it in messages.
+LoadedWorkflow load_campaign_text(const char* json, const std::string& source,
+                                  const std::string& name);
+
+/// The embedded workflows/accuracy-quick.json (`grainsweep bench accuracy --quick`).
+const char* embedded_accuracy_quick_json();
+
 /// The embedded demo workflow's JSON text.
 const char* embedded_demo_json();
 

@@ -13,6 +13,7 @@ grainsweep_add_test(NAME test_pipeline LABEL unit LIBS grainsweep_pipeline SOURC
   test_doc_examples.cpp
   test_signals.cpp
   test_confinement.cpp
+  test_refined_sweep.cpp
   test_export.cpp
   test_report.cpp
   test_cache_ownership.cpp

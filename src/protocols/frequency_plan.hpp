@@ -1,0 +1,113 @@
+#pragma once
+// The order of a sweep's frequency steps: the paper's fixed grid, or a coarse grid refined
+// around every resonance until its frequency is known to a stated precision.
+//
+// The paper sweeps upward continuously, and in the softened regime the state depends on that
+// history. A refinement therefore never jumps down in frequency from where the sweep stands: it
+// restarts from the state the coarse step below its window ended in and sweeps up through the
+// window again with a finer step. The refined points replace the coarse ones inside the window;
+// the coarse points above it keep the state they were measured in.
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "analysis/peaks.hpp"
+#include "core/types.hpp"
+
+namespace gs::protocols {
+
+struct RefinementSettings {
+  bool enabled = false;
+  /// A peak is refined until the 1σ uncertainty of its frequency from the cubic fit
+  /// (analysis::find_peaks) is at most this fraction of its frequency.
+  Real tolerance = 0.005;
+  int factor = 4;      ///< a refinement's step is the local step divided by this
+  int max_levels = 2;  ///< refinement passes at most
+  /// The window refined around a peak: its frequency ± half_width local steps.
+  int half_width = 2;
+  /// Peaks worth refining: prominence at least this fraction of the spectrum's range (the
+  /// noise of a small sample makes many small local maxima).
+  Real min_relative_prominence = 0.1;
+  /// The cubic's fit window (analysis::PeakOptions::fit_level, fit_half_window). The level
+  /// decides: the cap is wide enough that a refined grid still fits the whole top of a peak.
+  Real fit_level = 0.9;
+  int fit_half_window = 40;
+  /// A peak fitted on fewer points is refined whatever its uncertainty: with 5 points the cubic
+  /// has one residual degree of freedom, and its uncertainty estimate means little.
+  int min_fit_points = 7;
+};
+
+/// Where a step starts from.
+struct StepStart {
+  enum class From {
+    previous,  ///< the state the previously executed step ended in
+    entry,     ///< the sweep's entry state (the prepared sample)
+    step,      ///< the state executed step `index` ended in
+  };
+  From from = From::previous;
+  std::size_t index = 0;
+};
+
+struct PlannedStep {
+  Real omega = 0;
+  int level = 0;  ///< 0: the coarse grid; k: the k-th refinement
+  StepStart start;
+};
+
+/// What the plan needs to know of an executed step.
+struct ExecutedStep {
+  Real omega = 0;
+  Real local_strain = 0;  ///< the probe layer's ε_local amplitude
+  int level = 0;
+};
+
+/// The whole plan is a pure function of the steps executed so far, so a resumed sweep recomputes
+/// where it stands from its step records alone.
+class FrequencyPlan {
+ public:
+  /// `grid`: the coarse (or, without refinement, the only) grid, strictly increasing.
+  FrequencyPlan(std::vector<Real> grid, RefinementSettings settings);
+
+  /// The step after `done`, or nullopt when the plan is complete. `done` must be the steps this
+  /// plan asked for, in order (throws gs::InputError otherwise).
+  std::optional<PlannedStep> next(std::span<const ExecutedStep> done) const;
+
+  /// Indices into `done` of the steps that make the spectrum, by increasing ω: every step not
+  /// superseded by a refinement of its window.
+  std::vector<std::size_t> accepted(std::span<const ExecutedStep> done) const;
+
+  /// Steps of the coarse grid (all steps of a fixed plan).
+  std::size_t grid_size() const { return grid_.size(); }
+  const RefinementSettings& settings() const { return settings_; }
+
+  /// Which executed steps a later refinement may restart from: all of them when refining.
+  bool keeps_restart_states() const { return settings_.enabled; }
+
+ private:
+  struct Walk {
+    std::optional<PlannedStep> next;
+    std::vector<std::size_t> accepted;
+  };
+  Walk walk(std::span<const ExecutedStep> done) const;
+
+  std::vector<Real> grid_;
+  RefinementSettings settings_;
+};
+
+/// One refinement window: the finer steps from just above `below_omega` up to `top`.
+struct RefinementWindow {
+  std::optional<std::size_t> below;  ///< accepted point the window restarts from (none: entry)
+  std::vector<Real> omegas;          ///< the window's steps, increasing
+  Real top = 0;                      ///< accepted points in (below, top] are superseded
+};
+
+/// The windows a refinement pass sweeps, given the accepted spectrum (ω increasing): one per
+/// prominent peak whose frequency uncertainty exceeds the tolerance, overlapping windows
+/// merged. Exposed for tests.
+std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
+                                                 std::span<const double> local_strain,
+                                                 const RefinementSettings& settings);
+
+}  // namespace gs::protocols

@@ -1,0 +1,170 @@
+// The frequency plan: the fixed grid step by step, and a coarse grid refined around a resonance
+// of known shape until the cubic fit places its top within the tolerance, each refinement
+// restarting upward from the coarse step below its window.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/peaks.hpp"
+#include "core/error.hpp"
+#include "protocols/frequency_plan.hpp"
+
+namespace gs::protocols {
+namespace {
+
+std::vector<Real> grid(Real from, Real to, Real step) {
+  std::vector<Real> g;
+  for (Real w = from; w <= to * (1 + 1e-12); w += step) g.push_back(w);
+  return g;
+}
+
+/// Amplitude response of a damped oscillator: resonance omega0, quality factor q.
+Real response(Real omega, Real omega0 = 1.5e5, Real q = 6.0) {
+  const Real r = omega / omega0;
+  return 1.0 / std::sqrt((1 - r * r) * (1 - r * r) + (r / q) * (r / q));
+}
+
+/// Where the amplitude response is largest: omega0 sqrt(1 - 1/(2 q^2)).
+Real response_top(Real omega0 = 1.5e5, Real q = 6.0) {
+  return omega0 * std::sqrt(1 - 1 / (2 * q * q));
+}
+
+/// Executes the plan against `y`, returning every executed step.
+std::vector<ExecutedStep> execute(const FrequencyPlan& plan, Real (*y)(Real, Real, Real),
+                                  std::vector<PlannedStep>* planned = nullptr) {
+  std::vector<ExecutedStep> done;
+  while (auto next = plan.next(done)) {
+    if (planned) planned->push_back(*next);
+    done.push_back({next->omega, y(next->omega, 1.5e5, 6.0), next->level});
+    if (done.size() > 10000) break;
+  }
+  return done;
+}
+
+TEST(FrequencyPlan, FixedPlanIsTheGridInOrderOnOneChain) {
+  const std::vector<Real> g = grid(1e5, 2e5, 1e4);
+  const FrequencyPlan plan(g, {});
+  std::vector<PlannedStep> planned;
+  const auto done = execute(
+      plan, [](Real w, Real, Real) { return response(w); }, &planned);
+  ASSERT_EQ(done.size(), g.size());
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    EXPECT_EQ(planned[k].omega, g[k]);
+    EXPECT_EQ(planned[k].level, 0);
+    EXPECT_EQ(planned[k].start.from, k == 0 ? StepStart::From::entry : StepStart::From::previous);
+  }
+  const auto accepted = plan.accepted(done);
+  ASSERT_EQ(accepted.size(), g.size());
+  for (std::size_t k = 0; k < g.size(); ++k) EXPECT_EQ(accepted[k], k);
+  EXPECT_FALSE(plan.keeps_restart_states());
+}
+
+TEST(FrequencyPlan, RefinementPlacesTheResonanceWithinTheTolerance) {
+  RefinementSettings s;
+  s.enabled = true;
+  s.tolerance = 0.002;
+  s.max_levels = 3;
+  const std::vector<Real> g = grid(6e4, 3e5, 1.6e4);  // about 6 points across the top 10 %
+  const FrequencyPlan plan(g, s);
+  std::vector<PlannedStep> planned;
+  const auto done = execute(
+      plan, [](Real w, Real, Real) { return response(w); }, &planned);
+  ASSERT_GT(done.size(), g.size()) << "the coarse peak must be refined";
+
+  // Every refinement restarts from the state of an accepted coarser step below its first
+  // frequency and then sweeps upward on one chain.
+  for (std::size_t k = g.size(); k < planned.size(); ++k) {
+    const PlannedStep& p = planned[k];
+    EXPECT_GE(p.level, 1);
+    if (p.start.from == StepStart::From::step) {
+      ASSERT_LT(p.start.index, k);
+      EXPECT_LT(done[p.start.index].omega, p.omega);
+      EXPECT_LT(done[p.start.index].level, p.level);
+    } else {
+      ASSERT_EQ(p.start.from, StepStart::From::previous);
+      EXPECT_GT(p.omega, planned[k - 1].omega) << "a window sweeps upward";
+    }
+  }
+
+  // The spectrum: increasing frequencies, the coarse points outside the window kept.
+  const auto accepted = plan.accepted(done);
+  std::vector<double> w, y;
+  for (std::size_t a : accepted) {
+    if (!w.empty()) {
+      ASSERT_GT(done[a].omega, w.back());
+    }
+    w.push_back(done[a].omega);
+    y.push_back(done[a].local_strain);
+  }
+  EXPECT_EQ(w.front(), g.front());
+  EXPECT_EQ(w.back(), g.back());
+
+  analysis::PeakOptions options;
+  options.min_relative_prominence = s.min_relative_prominence;
+  options.fit_level = s.fit_level;
+  options.fit_half_window = std::size_t(s.fit_half_window);
+  const analysis::PeakSearch refined = analysis::find_peaks(w, y, options);
+  ASSERT_EQ(refined.peaks.size(), 1u);
+  EXPECT_LE(refined.peaks[0].omega_uncertainty, s.tolerance * refined.peaks[0].omega);
+  EXPECT_GE(refined.peaks[0].fit_points, std::size_t(s.min_fit_points));
+  EXPECT_NEAR(refined.peaks[0].omega, response_top(), 0.003 * response_top());
+
+  std::vector<double> gy;
+  for (Real f : g) gy.push_back(response(f));
+  const analysis::PeakSearch coarse = analysis::find_peaks(g, gy, options);
+  ASSERT_EQ(coarse.peaks.size(), 1u);
+  EXPECT_GT(coarse.peaks[0].omega_uncertainty, s.tolerance * coarse.peaks[0].omega)
+      << "the test needs a coarse grid the tolerance rejects";
+}
+
+TEST(FrequencyPlan, ResumingRecomputesTheSamePlan) {
+  RefinementSettings s;
+  s.enabled = true;
+  const FrequencyPlan plan(grid(6e4, 3e5, 1.6e4), s);
+  std::vector<PlannedStep> planned;
+  const auto done = execute(
+      plan, [](Real w, Real, Real) { return response(w); }, &planned);
+  // A plan rebuilt from any prefix of the executed steps asks for the same next step.
+  const FrequencyPlan again(grid(6e4, 3e5, 1.6e4), s);
+  for (std::size_t k = 0; k < done.size(); ++k) {
+    const auto next = again.next(std::span(done).first(k));
+    ASSERT_TRUE(next);
+    EXPECT_EQ(next->omega, planned[k].omega);
+    EXPECT_EQ(next->start.from, planned[k].start.from);
+    EXPECT_EQ(next->start.index, planned[k].start.index);
+  }
+  EXPECT_FALSE(again.next(done));
+}
+
+TEST(FrequencyPlan, RejectsStepsItDidNotAskFor) {
+  const FrequencyPlan plan(grid(1e5, 2e5, 1e4), {});
+  std::vector<ExecutedStep> done{{1e5, 1.0, 0}, {1.15e5, 1.0, 0}};
+  EXPECT_THROW(plan.next(done), InputError);
+  EXPECT_THROW(FrequencyPlan({2e5, 1e5}, {}), InputError);
+  RefinementSettings bad;
+  bad.enabled = true;
+  bad.factor = 1;
+  EXPECT_THROW(FrequencyPlan(grid(1e5, 2e5, 1e4), bad), InputError);
+}
+
+TEST(FrequencyPlan, OverlappingWindowsMergeAndFlatSpectraAreLeftAlone) {
+  RefinementSettings s;
+  s.enabled = true;
+  s.half_width = 3;
+  // Two resonances two coarse steps apart: one window covers both.
+  const std::vector<Real> g = grid(1e5, 3e5, 1e4);
+  std::vector<double> y;
+  for (Real w : g)
+    y.push_back(std::exp(-std::pow((w - 1.6e5) / 1.2e4, 2)) +
+                std::exp(-std::pow((w - 2.0e5) / 1.2e4, 2)));
+  const auto windows = refinement_windows(g, y, s);
+  ASSERT_EQ(windows.size(), 1u);
+  EXPECT_LT(windows[0].omegas.front(), 1.6e5);
+  EXPECT_GT(windows[0].omegas.back(), 2.0e5);
+  const std::vector<double> flat(g.size(), 1.0);
+  EXPECT_TRUE(refinement_windows(g, flat, s).empty());
+}
+
+}  // namespace
+}  // namespace gs::protocols
