@@ -25,6 +25,7 @@ namespace {
 struct AccuracyCli {
   std::string workflow = "workflows/accuracy.json";
   bool quick = false;
+  bool from_cache = false;
   std::string cache = "grainsweep-cache";
   std::string to = "accuracy";
   std::string python;
@@ -44,22 +45,24 @@ int accuracy(const AccuracyCli& o) {
   std::printf("grainsweep bench accuracy: campaign %s from %s, %zu nodes, cache %s\n",
               w.workflow.name.c_str(), w.source.c_str(), w.campaign.nodes.size(), o.cache.c_str());
   std::fflush(stdout);
-  pipeline::ConsoleObserver console(stdout, o.interval, false);
-  pipeline::RunReport report;
-  int signal_exit = 0;
-  {
-    StopOnSignals stop([] { return std::string("the accuracy campaign"); });
-    pipeline::RunOptions options;
-    options.threads = o.threads;
-    options.interrupt = stop.flag();
-    report = pipeline::run_campaign(w, {o.cache, false}, options, console);
-    signal_exit = stop.exit_code();
+  if (!o.from_cache) {
+    pipeline::ConsoleObserver console(stdout, o.interval, false);
+    pipeline::RunReport report;
+    int signal_exit = 0;
+    {
+      StopOnSignals stop([] { return std::string("the accuracy campaign"); });
+      pipeline::RunOptions options;
+      options.threads = o.threads;
+      options.interrupt = stop.flag();
+      report = pipeline::run_campaign(w, {o.cache, false}, options, console);
+      signal_exit = stop.exit_code();
+    }
+    pipeline::print_run_summary(stdout, w.campaign, report);
+    if (signal_exit != 0) return signal_exit;
+    // A variant that failed is reported beside the others, not in their place.
+    if (!report.complete())
+      std::printf("warning: the campaign is incomplete; the table compares what was computed\n");
   }
-  pipeline::print_run_summary(stdout, w.campaign, report);
-  if (signal_exit != 0) return signal_exit;
-  // A variant that failed is reported beside the others, not in their place.
-  if (!report.complete())
-    std::printf("warning: the campaign is incomplete; the table compares what was computed\n");
 
   pipeline::CacheStore store(o.cache);
   const pipeline::AccuracyComparison c = pipeline::compare_sweeps(w.campaign, store);
@@ -118,6 +121,8 @@ void add_accuracy_command(CLI::App& bench) {
       ->capture_default_str();
   a->add_flag("--quick", opt->quick,
               "The embedded workflows/accuracy-quick.json (a few minutes on 2 cores)");
+  a->add_flag("--from-cache", opt->from_cache,
+              "Run nothing: compare the pairs the cache already holds (the others are listed)");
   a->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
   a->add_option("--to", opt->to, "Where accuracy.csv, accuracy.md and the figure go")
       ->capture_default_str();
