@@ -73,17 +73,17 @@ int accuracy(const AccuracyCli& o) {
   } catch (const std::runtime_error& e) {
     std::printf("warning: no accuracy figure: %s\n", e.what());
   }
-  std::printf("\n%-22s %-12s %9s %6s %4s %12s %12s %9s %9s %8s\n", "reference", "variant",
+  std::printf("\n%-22s %-12s %9s %6s %4s %12s %12s %9s %9s %8s %8s\n", "reference", "variant",
               "sigma_Pa", "eps_dr", "mode", "omega_ref", "omega", "omega_err", "strain_err",
-              "t_ratio");
+              "t_ratio", "work");
   double worst = 0, ref_time = 0, var_time = 0;
   bool any = false;
   std::set<std::string> counted;
   for (const pipeline::AccuracyRow& r : c.rows) {
-    std::printf("%-22s %-12s %9.4g %6.2g %4d %12.6g %12.6g %+8.3f%% %+8.3f%% %8.2f\n",
+    std::printf("%-22s %-12s %9.4g %6.2g %4d %12.6g %12.6g %+8.3f%% %+8.3f%% %8.2f %8.2f\n",
                 r.reference.c_str(), r.variant.c_str(), r.stress, r.drive_strain, r.mode + 1,
                 r.ref.omega, r.var.omega, 100 * r.omega_error, 100 * r.strain_error,
-                r.simulated_time_ratio);
+                r.simulated_time_ratio, r.dem_step_ratio);
     if (r.variant != kControlled) continue;
     if (r.mode == 0) {
       worst = std::max(worst, r.matched ? std::abs(r.omega_error) : INFINITY);

@@ -152,6 +152,7 @@ AccuracyComparison compare_sweeps(const Campaign& c, const CacheStore& store, in
       row.ref_cost = ref.cost;
       row.var_cost = var.cost;
       row.simulated_time_ratio = ref.cost.simulated_time / var.cost.simulated_time;
+      row.dem_step_ratio = double(ref.cost.dem_steps) / double(var.cost.dem_steps);
       // The variant's peak nearest the reference's: a variant may miss or add a small one.
       const SweepMeasurement* best = nullptr;
       for (const SweepMeasurement& m : var.peaks)
@@ -206,6 +207,7 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
                 "simulated_time_ref_s",
                 "simulated_time_s",
                 "simulated_time_ratio",
+                "dem_step_ratio",
                 "wall_seconds_ref",
                 "wall_seconds"});
   auto n = [](double x) { return CsvTable::cell(x); };
@@ -241,6 +243,7 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
              n(r.ref_cost.simulated_time),
              n(r.var_cost.simulated_time),
              n(r.simulated_time_ratio),
+             n(r.dem_step_ratio),
              n(r.ref_cost.wall_seconds),
              n(r.var_cost.wall_seconds)});
   csv.write(dir + "/accuracy.csv");
@@ -248,18 +251,20 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
   std::string md =
       "| reference | variant | sigma [Pa] | eps_drive | mode | omega_ref [rad/s] | omega [rad/s] "
       "| omega error | eps_local error | Z_c ref / var | SCR ref / var | steps ref / var | "
-      "sim. time ratio |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "sim. time ratio | DEM-step ratio "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char line[640];
   for (const AccuracyRow& r : c.rows) {
     std::snprintf(line, sizeof line,
                   "| %s | %s | %.4g | %.3g | %d | %.5g ± %.2g | %.5g ± %.2g | %+.2f %% | %+.2f %% "
-                  "| %.3f / %.3f | %.3f / %.3f | %lld / %lld | %.1f |\n",
+                  "| %.3f / %.3f | %.3f / %.3f | %lld / %lld | %.1f | %.1f |\n",
                   r.reference.c_str(), r.variant.c_str(), r.stress, r.drive_strain, r.mode + 1,
                   r.ref.omega, r.ref.omega_uncertainty, r.var.omega, r.var.omega_uncertainty,
                   100 * r.omega_error, 100 * r.strain_error, r.ref.coordination, r.var.coordination,
                   r.ref.slipping_ratio, r.var.slipping_ratio,
                   static_cast<long long>(r.ref_cost.executed_steps),
-                  static_cast<long long>(r.var_cost.executed_steps), r.simulated_time_ratio);
+                  static_cast<long long>(r.var_cost.executed_steps), r.simulated_time_ratio,
+                  r.dem_step_ratio);
     md += line;
   }
   for (const std::string& note : c.notes) md += "\n- " + note;

@@ -39,6 +39,9 @@ struct AccuracyRow {
   double omega_error = 0, strain_error = 0;  ///< relative to the reference
   SweepCost ref_cost, var_cost;
   double simulated_time_ratio = 0;  ///< reference over variant
+  /// DEM steps of the reference over the variant's: the work saved, which a larger time step
+  /// changes and the simulated time does not.
+  double dem_step_ratio = 0;
 };
 
 struct AccuracyComparison {

@@ -1,8 +1,9 @@
 """Error against cost of each sweep variant (grainsweep bench accuracy).
 
 Reads accuracy.csv (one row per variant, reference and mode) and draws, log-log, the relative
-error of the resonance frequency and of the peak strain against the variant's simulated time as
-a fraction of its reference's. Writes accuracy.png and accuracy.svg beside the table.
+error of the resonance frequency and of the peak strain against the variant's work, its DEM
+steps as a fraction of its reference's (a larger time step saves steps, not simulated time).
+Writes accuracy.png and accuracy.svg beside the table.
 """
 
 import argparse
@@ -33,7 +34,7 @@ def main():
         for i, v in enumerate(variants):
             for mode in (0, 1):
                 pts = [
-                    (1.0 / float(r["simulated_time_ratio"]), max(floor, abs(float(r[column]))))
+                    (1.0 / float(r["dem_step_ratio"]), max(floor, abs(float(r[column]))))
                     for r in rows
                     if r["variant"] == v and int(float(r["mode"])) == mode
                     and math.isfinite(float(r[column]))
@@ -51,7 +52,7 @@ def main():
                 )
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("simulated time / reference's")
+        ax.set_xlabel("DEM steps / reference's")
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].axhline(0.01, color="k", lw=0.8, ls="--")
