@@ -5,32 +5,32 @@ if(NOT TARGET grainsweep_analysis)
   return()
 endif()
 
+# gs_embed_text(VAR FILE DELIMITER): VAR_TEXT holds FILE's text, for a C++ raw string closed by
+# DELIMITER (which the file must not contain); a change to FILE reconfigures.
+function(gs_embed_text var file delimiter)
+  file(READ ${file} text)
+  string(FIND "${text}" "${delimiter}" found)
+  if(NOT found EQUAL -1)
+    message(FATAL_ERROR "${file} contains the raw-string delimiter ${delimiter}")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  set(${var} ${file} PARENT_SCOPE)
+  set(${var}_TEXT "${text}" PARENT_SCOPE)
+endfunction()
+
 # The default campaign and the quick accuracy check, embedded so that `grainsweep run` and
 # `grainsweep bench accuracy --quick` work without a file.
-set(GS_DEMO_WORKFLOW ${PROJECT_SOURCE_DIR}/workflows/demo.json)
-set(GS_ACCURACY_QUICK_WORKFLOW ${PROJECT_SOURCE_DIR}/workflows/accuracy-quick.json)
-file(READ ${GS_DEMO_WORKFLOW} GS_DEMO_WORKFLOW_JSON)
-file(READ ${GS_ACCURACY_QUICK_WORKFLOW} GS_ACCURACY_QUICK_WORKFLOW_JSON)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_DEMO_WORKFLOW}
-  ${GS_ACCURACY_QUICK_WORKFLOW})
+gs_embed_text(GS_DEMO_WORKFLOW ${PROJECT_SOURCE_DIR}/workflows/demo.json ")gsjson\"")
+gs_embed_text(GS_ACCURACY_QUICK_WORKFLOW ${PROJECT_SOURCE_DIR}/workflows/accuracy-quick.json
+  ")gsjson\"")
 configure_file(embedded_workflows.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/pipeline/embedded_workflows.hpp @ONLY)
 
-# The report's plotting script, embedded so that `grainsweep report` works from any build.
-set(GS_PLOT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py)
-file(READ ${GS_PLOT_SCRIPT} GS_PLOT_SCRIPT_TEXT)
-string(FIND "${GS_PLOT_SCRIPT_TEXT}" ")gspy\"" GS_PLOT_SCRIPT_DELIMITER)
-if(NOT GS_PLOT_SCRIPT_DELIMITER EQUAL -1)
-  message(FATAL_ERROR "${GS_PLOT_SCRIPT} contains the raw-string delimiter )gspy\"")
-endif()
-set(GS_ACCURACY_PLOT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_accuracy.py)
-file(READ ${GS_ACCURACY_PLOT_SCRIPT} GS_ACCURACY_PLOT_SCRIPT_TEXT)
-string(FIND "${GS_ACCURACY_PLOT_SCRIPT_TEXT}" ")gspy\"" GS_ACCURACY_PLOT_DELIMITER)
-if(NOT GS_ACCURACY_PLOT_DELIMITER EQUAL -1)
-  message(FATAL_ERROR "${GS_ACCURACY_PLOT_SCRIPT} contains the raw-string delimiter )gspy\"")
-endif()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_PLOT_SCRIPT}
-  ${GS_ACCURACY_PLOT_SCRIPT})
+# The report's plotting scripts, embedded so that `grainsweep report` and `bench accuracy` draw
+# from any build.
+gs_embed_text(GS_PLOT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_report.py ")gspy\"")
+gs_embed_text(GS_ACCURACY_PLOT_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/report/plot_accuracy.py
+  ")gspy\"")
 configure_file(embedded_plot_script.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/pipeline/embedded_plot_script.hpp @ONLY)
 

@@ -82,8 +82,9 @@ class FrequencyPlan {
   std::size_t grid_size() const { return grid_.size(); }
   const RefinementSettings& settings() const { return settings_; }
 
-  /// Which executed steps a later refinement may restart from: all of them when refining.
-  bool keeps_restart_states() const { return settings_.enabled; }
+  /// Whether the grid is refined: only then does the plan read the steps' responses, restart
+  /// from saved states and supersede steps.
+  bool refined() const { return settings_.enabled; }
 
  private:
   struct Walk {

@@ -205,7 +205,7 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
 
   // Only a refined plan looks at the responses; a fixed one never fits them here.
   auto local_strain_of = [&](const protocols::AcStepRecord& r) {
-    return plan.keeps_restart_states() ? step_local_strain(r) : 0.0;
+    return plan.refined() ? step_local_strain(r) : 0.0;
   };
 
   StageResult result;
@@ -271,18 +271,20 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
   if (result.resumed) stepper.emplace(state, env.threads);
   std::optional<Real> start_time;  // simulated time where this run of the stage began
   if (result.resumed) start_time = state.time;
-  while (const std::optional<protocols::PlannedStep> planned = plan.next(executed)) {
+  // The plan is walked once per step: `next` is what the steps executed so far ask for.
+  for (std::optional<protocols::PlannedStep> next = plan.next(executed); next;) {
+    const protocols::PlannedStep planned = *next;
     const std::size_t k = executed.size();
-    if (planned->start.from != protocols::StepStart::From::previous || !stepper) {
+    if (planned.start.from != protocols::StepStart::From::previous || !stepper) {
       stepper.reset();
-      state = planned->start.from == protocols::StepStart::From::step
-                  ? io::read_checkpoint(restart_file(planned->start.index))
+      state = planned.start.from == protocols::StepStart::From::step
+                  ? io::read_checkpoint(restart_file(planned.start.index))
                   : entry_state();
       stepper.emplace(state, env.threads);
     }
     if (!start_time) start_time = state.time;
     protocols::AcStepParams p = sw.step;
-    p.omega = planned->omega;
+    p.omega = planned.omega;
     const std::int64_t steps_before = state.step;
     const double weight = p.periods / p.omega;
     auto wall0 = Clock::now();
@@ -292,8 +294,8 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
         env.progress(
             {std::min(1.0, (done_weight + pr.fraction * weight) / total_weight),
              state.time - *start_time, secs > 0 ? double(state.step - steps_before) / secs : 0,
-             planned->level == 0 ? msg("omega ", k + 1, "/", plan.grid_size())
-                                 : msg("refining ", planned->level, ": omega ", planned->omega)});
+             planned.level == 0 ? msg("omega ", k + 1, "/", plan.grid_size())
+                                : msg("refining ", planned.level, ": omega ", planned.omega)});
       }
     });
     protocols::AcStepRecord r = protocols::run_ac_step(*stepper, p, bridge.context);
@@ -306,13 +308,14 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
     }
     trim_record(r, sw.series);
     write_artifact_file(step_file(k), step_artifact(r));
-    if (plan.keeps_restart_states()) io::write_checkpoint(restart_file(k), state, Json::object());
+    if (plan.refined()) io::write_checkpoint(restart_file(k), state, Json::object());
     record_sums.resize(k);
     record_sums.push_back(sha256_file_hex(step_file(k)));
-    executed.push_back({r.omega, local_strain_of(r), planned->level});
+    executed.push_back({r.omega, local_strain_of(r), planned.level});
     records.push_back(std::move(r));
     done_weight += weight;
-    const bool last = !plan.next(executed);
+    next = plan.next(executed);
+    const bool last = !next;
     if ((k + 1 - last_checkpoint) >= std::size_t(every) || last) {
       checkpoint(state, k + 1);
       boundary.reset();
@@ -347,7 +350,7 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
                {"samples_per_period", sw.step.samples_per_period},
                {"series", sw.series == SeriesStorage::window ? "window" : "full"},
                {"cost", sweep_cost(records, executed, state.settings.dt, spectrum_steps.size())}};
-  if (plan.keeps_restart_states()) {
+  if (plan.refined()) {
     meta["refinement"] = params::refinement_to_json(sw.refinement);
     std::vector<Real> omegas;
     std::vector<int> levels;
@@ -361,7 +364,7 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
   write_artifact_file(staging + "/" + kDataFile, sweep_artifact(spectrum_steps, meta));
   // The sweep ends where its spectrum ends: at the top of its range, not at the end of the last
   // refinement window.
-  if (plan.keeps_restart_states() && !accepted.empty() && accepted.back() + 1 != records.size())
+  if (plan.refined() && !accepted.empty() && accepted.back() + 1 != records.size())
     state = io::read_checkpoint(restart_file(accepted.back()));
   write_final_state(staging, state);
   return result;

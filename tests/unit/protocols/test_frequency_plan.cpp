@@ -57,7 +57,7 @@ TEST(FrequencyPlan, FixedPlanIsTheGridInOrderOnOneChain) {
   const auto accepted = plan.accepted(done);
   ASSERT_EQ(accepted.size(), g.size());
   for (std::size_t k = 0; k < g.size(); ++k) EXPECT_EQ(accepted[k], k);
-  EXPECT_FALSE(plan.keeps_restart_states());
+  EXPECT_FALSE(plan.refined());
 }
 
 TEST(FrequencyPlan, RefinementPlacesTheResonanceWithinTheTolerance) {
