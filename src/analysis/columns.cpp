@@ -74,11 +74,13 @@ Table to_table(const Spectrum& s) {
 }
 
 Table to_table(const PeakSearch& s) {
-  std::vector<double> omega, height, unc, prom, gi, gw, gh, width, q, refined, clipped, fp, rms;
+  std::vector<double> omega, height, unc, hunc, prom, gi, gw, gh, width, q, refined, clipped, fp,
+      rms;
   for (const Peak& p : s.peaks) {
     omega.push_back(p.omega);
     height.push_back(p.height);
     unc.push_back(p.omega_uncertainty);
+    hunc.push_back(p.height_uncertainty);
     prom.push_back(p.prominence);
     gi.push_back(static_cast<double>(p.grid_index));
     gw.push_back(p.grid_omega);
@@ -94,6 +96,7 @@ Table to_table(const PeakSearch& s) {
   t.add_column("omega", omega);
   t.add_column("height", height);
   t.add_column("omega_uncertainty", unc);
+  t.add_column("height_uncertainty", hunc);
   t.add_column("prominence", prom);
   t.add_column("grid_index", gi);
   t.add_column("grid_omega", gw);

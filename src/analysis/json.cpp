@@ -77,6 +77,7 @@ void to_json(json& j, const Peak& p) {
   j = {{"omega", num(p.omega)},
        {"height", num(p.height)},
        {"omega_uncertainty", num(p.omega_uncertainty)},
+       {"height_uncertainty", num(p.height_uncertainty)},
        {"prominence", num(p.prominence)},
        {"grid_index", p.grid_index},
        {"grid_omega", num(p.grid_omega)},

@@ -125,6 +125,9 @@ void refine(std::span<const double> w, std::span<const double> y, std::size_t i,
       const Eigen::Matrix4d cov =
           (rss / static_cast<double>(m - 4)) * (v.transpose() * v).inverse();
       p.omega_uncertainty = s * std::sqrt(std::max(0.0, g.dot(cov * g)));
+      // At the top p' = 0, so the root's own uncertainty moves the value only at second order.
+      const Eigen::Vector4d h(1.0, u, u * u, u * u * u);
+      p.height_uncertainty = std::sqrt(std::max(0.0, h.dot(cov * h)));
     }
     return;
   }

@@ -38,10 +38,14 @@ struct Peak {
   double omega = 0.0;              ///< refined peak frequency, rad/s
   double height = 0.0;             ///< refined peak value, units of y
   double omega_uncertainty = 0.0;  ///< 1σ of omega from the cubic fit's residual scatter, rad/s
-  double prominence = 0.0;         ///< topographic prominence of the grid maximum, units of y
-  std::size_t grid_index = 0;      ///< index of the grid maximum in the input arrays
-  double grid_omega = 0.0;         ///< ω at the grid maximum
-  double grid_height = 0.0;        ///< y at the grid maximum
+  /// 1σ of height from the same fit (the cubic's value at its top, first order); 0 when the
+  /// cubic was not used. A noisy softened plateau makes it large: it bounds how well any plan
+  /// can reproduce the peak's value.
+  double height_uncertainty = 0.0;
+  double prominence = 0.0;     ///< topographic prominence of the grid maximum, units of y
+  std::size_t grid_index = 0;  ///< index of the grid maximum in the input arrays
+  double grid_omega = 0.0;     ///< ω at the grid maximum
+  double grid_height = 0.0;    ///< y at the grid maximum
   /// Full width at half power, from linear interpolation of the two crossings; empty when the
   /// curve does not fall to half power before its prominence base or the data edge.
   std::optional<double> half_power_width;

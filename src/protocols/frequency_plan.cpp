@@ -23,7 +23,8 @@ FrequencyPlan::FrequencyPlan(std::vector<Real> grid, RefinementSettings settings
 
 std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
                                                  std::span<const double> local_strain,
-                                                 const RefinementSettings& s) {
+                                                 const RefinementSettings& s,
+                                                 std::span<const RefinedRange> previous) {
   const std::size_t n = omega.size();
   if (n < 5) return {};
   analysis::PeakOptions options;
@@ -31,12 +32,27 @@ std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
   options.fit_level = s.fit_level;
   options.fit_half_window = std::size_t(s.fit_half_window);
   const analysis::PeakSearch search = analysis::find_peaks(omega, local_strain, options);
+  std::vector<const analysis::Peak*> candidates;
+  if (previous.empty()) {
+    for (const analysis::Peak& p : search.peaks) candidates.push_back(&p);
+  } else {
+    for (const RefinedRange& r : previous) {
+      const analysis::Peak* highest = nullptr;
+      for (const analysis::Peak& p : search.peaks)
+        if (p.grid_omega > r.lo && p.grid_omega <= r.hi &&
+            (!highest || p.grid_height > highest->grid_height))
+          highest = &p;
+      if (highest && std::find(candidates.begin(), candidates.end(), highest) == candidates.end())
+        candidates.push_back(highest);
+    }
+  }
 
   struct Span {
     double lo, hi, step;
   };
   std::vector<Span> spans;
-  for (const analysis::Peak& p : search.peaks) {
+  for (const analysis::Peak* candidate : candidates) {
+    const analysis::Peak& p = *candidate;
     if (p.refined && p.fit_points >= std::size_t(s.min_fit_points) &&
         p.omega_uncertainty <= s.tolerance * p.omega)
       continue;
@@ -108,14 +124,19 @@ FrequencyPlan::Walk FrequencyPlan::walk(std::span<const ExecutedStep> done) cons
       throw InputError(msg(done.size(), " steps executed, but the fixed plan has ", index));
     return out;
   }
+  std::vector<RefinedRange> refined_ranges;
   for (int level = 1; level <= settings_.max_levels; ++level) {
     std::vector<double> w, y;
     for (std::size_t a : out.accepted) {
       w.push_back(done[a].omega);
       y.push_back(done[a].local_strain);
     }
-    const std::vector<RefinementWindow> windows = refinement_windows(w, y, settings_);
+    const std::vector<RefinementWindow> windows =
+        refinement_windows(w, y, settings_, refined_ranges);
     if (windows.empty()) break;
+    refined_ranges.clear();
+    for (const RefinementWindow& win : windows)
+      refined_ranges.push_back({win.below ? w[*win.below] : -1.0, win.top});
     std::vector<std::size_t> accepted = out.accepted;
     for (const RefinementWindow& win : windows) {
       std::vector<std::size_t> fine;

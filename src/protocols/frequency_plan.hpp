@@ -97,6 +97,10 @@ class FrequencyPlan {
   RefinementSettings settings_;
 };
 
+/// The rule by which refinement passes choose their windows, recorded with a refined sweep's
+/// parameters: a change of rule changes the steps a refined sweep drives, hence its results.
+inline constexpr int kRefinementRule = 2;
+
 /// One refinement window: the finer steps from just above `below_omega` up to `top`.
 struct RefinementWindow {
   std::optional<std::size_t> below;  ///< accepted point the window restarts from (none: entry)
@@ -104,11 +108,21 @@ struct RefinementWindow {
   Real top = 0;                      ///< accepted points in (below, top] are superseded
 };
 
+/// A frequency range (lo, hi] refined by the previous pass.
+struct RefinedRange {
+  double lo = 0, hi = 0;
+};
+
 /// The windows a refinement pass sweeps, given the accepted spectrum (ω increasing): one per
 /// prominent peak whose frequency uncertainty exceeds the tolerance, overlapping windows
-/// merged. Exposed for tests.
+/// merged. The first pass (`previous` empty) looks at every peak of the coarse spectrum; a later
+/// pass only follows up the highest peak inside each range the previous pass refined. A softened
+/// spectrum is a noisy plateau whose finer sampling shows ever more local maxima; following only
+/// the peaks already found keeps every pass at most as large as the one before. Exposed for
+/// tests.
 std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
                                                  std::span<const double> local_strain,
-                                                 const RefinementSettings& settings);
+                                                 const RefinementSettings& settings,
+                                                 std::span<const RefinedRange> previous = {});
 
 }  // namespace gs::protocols

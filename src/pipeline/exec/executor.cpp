@@ -4,6 +4,7 @@
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <mutex>
@@ -96,37 +97,65 @@ class Run {
  private:
   using Gate = flow::multifunction_node<Msg, std::tuple<Msg, Msg>>;
   using Work = flow::function_node<Msg, Msg>;
+
+  /// Orders the DEM nodes waiting for a state: the one heading the longest chain of DEM work
+  /// first, so that a campaign's longest node does not start last and set its wall time alone.
+  struct LongestChainFirst {
+    const std::vector<double>* chain;
+    bool operator()(const Msg& a, const Msg& b) const {
+      const double ca = (*chain)[a.node], cb = (*chain)[b.node];
+      return ca != cb ? ca < cb : a.node > b.node;
+    }
+  };
+  using DemQueue = flow::priority_queue_node<Msg, LongestChainFirst>;
   using DemJoin = flow::join_node<std::tuple<Msg, Token>, flow::reserving>;
-  using DemWork = flow::function_node<std::tuple<Msg, Token>, Msg>;
+  using DemWork = flow::function_node<std::tuple<Msg, Token>, flow::continue_msg>;
+
+  /// Bead-steps of each node plus those of its longest chain of consumers (nodes are in
+  /// topological order, so consumers come later).
+  std::vector<double> chain_work() const {
+    const auto consumers = c_.consumers();
+    std::vector<double> chain(c_.nodes.size(), 0.0);
+    for (std::size_t k = c_.nodes.size(); k-- > 0;) {
+      double below = 0.0;
+      for (std::size_t consumer : consumers[k]) below = std::max(below, chain[consumer]);
+      chain[k] = double(c_.nodes[k].estimated_steps) *
+                     double(std::max<std::int64_t>(1, c_.nodes[k].beads)) +
+                 below;
+    }
+    return chain;
+  }
 
   void run_graph(int tokens) {
     flow::graph g;
     const std::size_t n = c_.nodes.size();
     const auto consumers = c_.consumers();
+    const std::vector<double> chain = chain_work();
     flow::buffer_node<Token> pool(g);
+    DemQueue dem_queue(g, LongestChainFirst{&chain});
+    DemJoin dem_join(g);
     std::vector<std::unique_ptr<Gate>> gates(n);
     std::vector<std::unique_ptr<Work>> works(n);
-    std::vector<std::unique_ptr<flow::buffer_node<Msg>>> queues(n);
-    std::vector<std::unique_ptr<DemJoin>> joins(n);
-    std::vector<std::unique_ptr<DemWork>> dem_works(n);
+    std::vector<std::unique_ptr<flow::broadcast_node<Msg>>> dem_done(n);
+    DemWork dem_work(g, flow::unlimited,
+                     [this, &pool, &dem_done](const std::tuple<Msg, Token>& in) {
+                       const std::size_t k = std::get<0>(in).node;
+                       const Msg out = work(k);
+                       pool.try_put(Token{});  // the state is gone: let the next DEM node start
+                       dem_done[k]->try_put(out);
+                       return flow::continue_msg();
+                     });
+    flow::make_edge(dem_queue, flow::input_port<0>(dem_join));
+    flow::make_edge(pool, flow::input_port<1>(dem_join));
+    flow::make_edge(dem_join, dem_work);
 
     for (std::size_t k = 0; k < n; ++k) {
       gates[k] = std::make_unique<Gate>(
           g, flow::serial,
           [this, k](const Msg& m, Gate::output_ports_type& out) { gate(k, m, out); });
       if (c_.nodes[k].dem()) {
-        queues[k] = std::make_unique<flow::buffer_node<Msg>>(g);
-        joins[k] = std::make_unique<DemJoin>(g);
-        dem_works[k] = std::make_unique<DemWork>(
-            g, flow::serial, [this, &pool](const std::tuple<Msg, Token>& in) {
-              const Msg out = work(std::get<0>(in).node);
-              pool.try_put(Token{});  // the state is gone: let the next DEM node start
-              return out;
-            });
-        flow::make_edge(flow::output_port<0>(*gates[k]), *queues[k]);
-        flow::make_edge(*queues[k], flow::input_port<0>(*joins[k]));
-        flow::make_edge(pool, flow::input_port<1>(*joins[k]));
-        flow::make_edge(*joins[k], *dem_works[k]);
+        dem_done[k] = std::make_unique<flow::broadcast_node<Msg>>(g);
+        flow::make_edge(flow::output_port<0>(*gates[k]), dem_queue);
       } else {
         works[k] =
             std::make_unique<Work>(g, flow::serial, [this](const Msg& m) { return work(m.node); });
@@ -137,7 +166,7 @@ class Run {
       for (std::size_t consumer : consumers[k]) {
         flow::make_edge(flow::output_port<1>(*gates[k]), *gates[consumer]);
         if (c_.nodes[k].dem())
-          flow::make_edge(*dem_works[k], *gates[consumer]);
+          flow::make_edge(*dem_done[k], *gates[consumer]);
         else
           flow::make_edge(*works[k], *gates[consumer]);
       }

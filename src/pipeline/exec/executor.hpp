@@ -6,11 +6,14 @@
 //   input_node (fires once) -> gate(roots)
 //   gate(k): multifunction_node, serial; collects one message per input, then either reports
 //            the cached entry to the consumers, or skips (an input failed), or sends k on
-//   DEM nodes:      gate -> buffer -> reserving join <- token pool (buffer_node of L tokens)
-//                          -> work(k), serial: compute_node (entry lock, stage, commit),
-//                             returns its token to the pool
+//   DEM nodes:      gate(k) -> one priority queue -> reserving join <- token pool (L tokens)
+//                          -> dem work: compute_node (entry lock, stage, commit), returns its
+//                             token to the pool, then sends k's result to done(k)
 //   analysis nodes: gate -> work(k), serial
-//   work(k), gate(k) -> gate(consumer) for every consumer
+//   work(k) or done(k), gate(k) -> gate(consumer) for every consumer
+// The queue hands a free token to the waiting DEM node that heads the longest chain of DEM work
+// (estimated bead-steps of the node and of its longest chain of consumers): started last, the
+// longest node would set the campaign's wall time alone.
 // The token pool is the limiter: at most L DEM states are alive at once, each stepped by
 // `stepper_threads` threads, with L * stepper_threads <= threads. The graph runs inside a
 // task_arena of `threads` slots and is driven from the input_node inside wait_for_all, so it

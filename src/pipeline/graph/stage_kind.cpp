@@ -19,7 +19,8 @@ struct KindInfo {
 // servo wall's velocity to its first step, and the bead-wall rolling torque uses the lever R
 // (ARCHITECTURE.md, "Scenes in and out"): every trajectory differs from its first step. Sweep at
 // version 4: besides, the bottom wall holds the drive-period mean stress (PeriodServoLaw) and
-// every step records its confinement.
+// every step records its confinement. Peaks at version 3: every peak carries the 1σ of its
+// height.
 constexpr KindInfo kKinds[] = {
     {StageKind::packing, "packing", 3, true},
     {StageKind::preparation, "preparation", 3, true},
@@ -29,7 +30,7 @@ constexpr KindInfo kKinds[] = {
     {StageKind::moduli_vs_stress, "moduli_vs_stress", 3, false},
     {StageKind::sweep, "sweep", 5, true},
     {StageKind::spectrum, "spectrum", 2, false},
-    {StageKind::peaks, "peaks", 2, false},
+    {StageKind::peaks, "peaks", 3, false},
     {StageKind::mode_tracking, "mode_tracking", 1, false},
     {StageKind::hertz_collapse, "hertz_collapse", 1, false},
     {StageKind::layer_stats, "layer_stats", 2, false},

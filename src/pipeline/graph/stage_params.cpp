@@ -182,6 +182,7 @@ protocols::CycleParams cycle_from_json(const Json& j) {
 
 Json refinement_to_json(const protocols::RefinementSettings& r) {
   return {{"enabled", r.enabled},
+          {"rule", protocols::kRefinementRule},
           {"tolerance", r.tolerance},
           {"factor", r.factor},
           {"max_levels", r.max_levels},

@@ -96,6 +96,7 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
     m.omega = om[k];
     m.omega_uncertainty = column(t, "omega_uncertainty")[k];
     m.local_strain = column(t, "height")[k];
+    m.local_strain_uncertainty = column(t, "height_uncertainty")[k];
     m.q_factor = column(t, "q_factor")[k];
     std::size_t best = 0;
     for (std::size_t j = 1; j < so.size(); ++j)
@@ -164,7 +165,7 @@ AccuracyComparison compare_sweeps(const Campaign& c, const CacheStore& store, in
         row.omega_error = (best->omega - row.ref.omega) / row.ref.omega;
         row.strain_error = (best->local_strain - row.ref.local_strain) / row.ref.local_strain;
       } else {
-        row.var = {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+        row.var = {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
         row.omega_error = row.strain_error = kNaN;
         out.notes.push_back(msg(vn.label, ": no peak to compare with mode ", mode));
       }
@@ -190,7 +191,9 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
                 "omega_uncertainty_rad_s",
                 "omega_error",
                 "local_strain_ref",
+                "local_strain_ref_uncertainty",
                 "local_strain",
+                "local_strain_uncertainty",
                 "local_strain_error",
                 "q_ref",
                 "q",
@@ -226,7 +229,9 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
              n(r.var.omega_uncertainty),
              n(r.omega_error),
              n(r.ref.local_strain),
+             n(r.ref.local_strain_uncertainty),
              n(r.var.local_strain),
+             n(r.var.local_strain_uncertainty),
              n(r.strain_error),
              n(r.ref.q_factor),
              n(r.var.q_factor),
@@ -250,18 +255,19 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
 
   std::string md =
       "| reference | variant | sigma [Pa] | eps_drive | mode | omega_ref [rad/s] | omega [rad/s] "
-      "| omega error | eps_local error | Z_c ref / var | SCR ref / var | steps ref / var | "
-      "sim. time ratio | DEM-step ratio "
-      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| omega error | eps_local error | ref eps_local 1 sigma | Z_c ref / var | SCR ref / var | "
+      "steps ref / var | sim. time ratio | DEM-step ratio "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char line[640];
   for (const AccuracyRow& r : c.rows) {
     std::snprintf(line, sizeof line,
                   "| %s | %s | %.4g | %.3g | %d | %.5g ± %.2g | %.5g ± %.2g | %+.2f %% | %+.2f %% "
-                  "| %.3f / %.3f | %.3f / %.3f | %lld / %lld | %.1f | %.1f |\n",
+                  "| %.2f %% | %.3f / %.3f | %.3f / %.3f | %lld / %lld | %.1f | %.1f |\n",
                   r.reference.c_str(), r.variant.c_str(), r.stress, r.drive_strain, r.mode + 1,
                   r.ref.omega, r.ref.omega_uncertainty, r.var.omega, r.var.omega_uncertainty,
-                  100 * r.omega_error, 100 * r.strain_error, r.ref.coordination, r.var.coordination,
-                  r.ref.slipping_ratio, r.var.slipping_ratio,
+                  100 * r.omega_error, 100 * r.strain_error,
+                  100 * r.ref.local_strain_uncertainty / r.ref.local_strain, r.ref.coordination,
+                  r.var.coordination, r.ref.slipping_ratio, r.var.slipping_ratio,
                   static_cast<long long>(r.ref_cost.executed_steps),
                   static_cast<long long>(r.var_cost.executed_steps), r.simulated_time_ratio,
                   r.dem_step_ratio);

@@ -16,6 +16,7 @@ namespace gs::pipeline {
 struct SweepMeasurement {
   double omega = 0, omega_uncertainty = 0;      ///< peak frequency and its 1 sigma [rad/s]
   double local_strain = 0;                      ///< epsilon_local at the peak (the cubic's top)
+  double local_strain_uncertainty = 0;          ///< its 1 sigma from the cubic fit
   double q_factor = 0;                          ///< NaN when the half-power width is unresolved
   double coordination = 0, slipping_ratio = 0;  ///< <Z_c>, <SCR> at the step nearest the peak
 };

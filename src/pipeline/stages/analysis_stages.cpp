@@ -333,6 +333,7 @@ std::vector<analysis::Peak> peaks_from(const Artifact& a) {
     p.omega = omega[k];
     p.height = column(t, "height")[k];
     p.omega_uncertainty = column(t, "omega_uncertainty")[k];
+    p.height_uncertainty = column(t, "height_uncertainty")[k];
     p.prominence = column(t, "prominence")[k];
     p.grid_index = std::size_t(column(t, "grid_index")[k]);
     p.grid_omega = column(t, "grid_omega")[k];

@@ -30,6 +30,10 @@ namespace gs::pipeline::test {
 /// Records the labels of the nodes that ran (not those taken from the cache).
 class Recorder : public RunObserver {
  public:
+  void started(const NodeSpec& node, bool dem) override {
+    std::lock_guard<std::mutex> guard(mutex_);
+    if (dem) dem_start_order.push_back(node.label);
+  }
   void finished(const NodeSpec& node, const NodeReport& r) override {
     std::lock_guard<std::mutex> guard(mutex_);
     if (r.outcome == NodeOutcome::ran) ran.insert(node.label);
@@ -41,6 +45,7 @@ class Recorder : public RunObserver {
   }
   std::set<std::string> ran;
   std::vector<std::string> failed, warnings;
+  std::vector<std::string> dem_start_order;  ///< DEM nodes, as they started
 
  private:
   std::mutex mutex_;

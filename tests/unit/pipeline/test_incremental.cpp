@@ -75,6 +75,29 @@ TEST(Incremental, OnlyChangedNodesRerun) {
   EXPECT_EQ(fourth.ran, expected);
 }
 
+TEST(Incremental, TheLongestChainOfDemWorkStartsFirst) {
+  // One DEM state at a time: the sweeps wait for it together once the sample is prepared, and
+  // the longer one, though listed second, goes first.
+  const std::string cache = test::fresh_dir("longest-first") + "/cache";
+  json doc = test::one_stress_workflow(2);
+  doc["sweeps"][0]["name"] = "short";
+  doc["sweeps"][0]["amplitudes"] = {2e-7};
+  json long_sweep = doc["sweeps"][0];
+  long_sweep["name"] = "long";
+  long_sweep["frequencies"]["count"] = 6;
+  doc["sweeps"].push_back(long_sweep);
+  test::Recorder recorder;
+  const RunReport r = test::run_in_process(doc, cache, recorder, 1);
+  ASSERT_TRUE(recorder.failed.empty()) << recorder.failed.front();
+  ASSERT_TRUE(r.complete());
+  std::vector<std::string> sweeps;
+  for (const std::string& label : recorder.dem_start_order)
+    if (label.rfind("sweep/", 0) == 0) sweeps.push_back(label);
+  ASSERT_EQ(sweeps.size(), 2u);
+  EXPECT_EQ(sweeps[0].rfind("sweep/long/", 0), 0u) << sweeps[0];
+  EXPECT_EQ(sweeps[1].rfind("sweep/short/", 0), 0u) << sweeps[1];
+}
+
 TEST(Incremental, CorruptEntryIsReportedAndRecomputed) {
   const std::string cache = test::fresh_dir("corrupt") + "/cache";
   json doc = test::tiny_workflow();

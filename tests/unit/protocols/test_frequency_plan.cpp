@@ -166,5 +166,46 @@ TEST(FrequencyPlan, OverlappingWindowsMergeAndFlatSpectraAreLeftAlone) {
   EXPECT_TRUE(refinement_windows(g, flat, s).empty());
 }
 
+/// A softened spectrum: a broad plateau whose every point carries its own noise, so a finer
+/// sampling shows more local maxima (a deterministic hash of the frequency stands for the noise).
+Real noisy_plateau(Real omega, Real, Real) {
+  const Real noise = std::sin(omega * 12.9898) * 43758.5453;
+  return std::exp(-std::pow((omega - 1.0e5) / 1.5e4, 4)) *
+         (1.0 + 0.2 * (noise - std::floor(noise)));
+}
+
+TEST(FrequencyPlan, LaterPassesOnlyFollowThePeaksAlreadyFound) {
+  RefinementSettings s;
+  s.enabled = true;
+  s.max_levels = 4;
+  s.min_relative_prominence = 0.02;
+  const FrequencyPlan plan(grid(6e4, 1.5e5, 3.8e3), s);
+  std::vector<PlannedStep> planned;
+  const auto done = execute(plan, noisy_plateau, &planned);
+  // A window's first step restarts from a saved state (or the entry); the others follow on.
+  std::vector<int> windows(std::size_t(s.max_levels) + 1, 0);
+  for (const PlannedStep& p : planned)
+    if (p.level > 0 && p.start.from != StepStart::From::previous) ++windows[std::size_t(p.level)];
+  ASSERT_GT(windows[1], 0) << "the plateau's coarse maxima must be refined";
+  // Each pass refines at most one peak per window of the pass before, so no pass outgrows it
+  // however many maxima the finer sampling reveals.
+  for (int level = 2; level <= s.max_levels; ++level)
+    EXPECT_LE(windows[std::size_t(level)], windows[std::size_t(level - 1)]) << "level " << level;
+  // Without the rule the fine passes would chase the plateau's noise: the refined spectrum holds
+  // more prominent maxima than the coarse one had.
+  std::vector<double> w, y;
+  for (std::size_t a : plan.accepted(done)) {
+    w.push_back(done[a].omega);
+    y.push_back(done[a].local_strain);
+  }
+  analysis::PeakOptions options;
+  options.min_relative_prominence = s.min_relative_prominence;
+  const auto refined_peaks = analysis::find_peaks(w, y, options).peaks.size();
+  std::vector<double> coarse_y;
+  const std::vector<Real> g = grid(6e4, 1.5e5, 3.8e3);
+  for (Real f : g) coarse_y.push_back(noisy_plateau(f, 0, 0));
+  EXPECT_GT(refined_peaks, analysis::find_peaks(g, coarse_y, options).peaks.size());
+}
+
 }  // namespace
 }  // namespace gs::protocols
