@@ -149,10 +149,22 @@ class Run {
     flow::make_edge(pool, flow::input_port<1>(dem_join));
     flow::make_edge(dem_join, dem_work);
 
+    // Nodes made ready by one completion arrive at the queue one by one, and the first ones take
+    // the free states before the queue can order them: the DEM gates' tasks therefore run in the
+    // same order, so that the longest chains also arrive first.
+    std::vector<std::size_t> by_chain;
+    for (std::size_t k = 0; k < n; ++k)
+      if (c_.nodes[k].dem()) by_chain.push_back(k);
+    std::sort(by_chain.begin(), by_chain.end(), [&](std::size_t a, std::size_t b) {
+      return LongestChainFirst{&chain}(Msg{a, true, ""}, Msg{b, true, ""});
+    });
+    std::vector<flow::node_priority_t> priority(n, flow::no_priority);
+    for (std::size_t rank = 0; rank < by_chain.size(); ++rank)
+      priority[by_chain[rank]] = flow::node_priority_t(rank + 1);
     for (std::size_t k = 0; k < n; ++k) {
       gates[k] = std::make_unique<Gate>(
           g, flow::serial,
-          [this, k](const Msg& m, Gate::output_ports_type& out) { gate(k, m, out); });
+          [this, k](const Msg& m, Gate::output_ports_type& out) { gate(k, m, out); }, priority[k]);
       if (c_.nodes[k].dem()) {
         dem_done[k] = std::make_unique<flow::broadcast_node<Msg>>(g);
         flow::make_edge(flow::output_port<0>(*gates[k]), dem_queue);
