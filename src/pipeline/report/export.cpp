@@ -205,6 +205,8 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         Row row = at;
         for (const auto& [name, value] : a.summary.at("sample").items())
           row.emplace_back(name, json_cell(value));
+        // What the preparation cost: its stages may end early on their equilibrium criteria.
+        row.emplace_back("preparation_dem_steps", json_cell(store.manifest(n.key).at("dem_steps")));
         samples.add(row);
         const std::string snap = dir + "/snapshots/" + file_stem(n.label);
         fs::create_directories(snap);
