@@ -134,6 +134,25 @@ TEST_F(EnergyConservation, FrictionlessEnergyStaysBoundedAndConvergesAsDtSquared
   EXPECT_GT(full.rms_deviation / quarter.rms_deviation, 8.0);
 }
 
+TEST_F(EnergyConservation, LargerTimeStepsStayStableWithSecondOrderEnergyError) {
+  // The sweeps' time step may be raised (the `dt` of a sweep group, docs/accuracy.md): at 2 and
+  // 4 times the paper's step the same packing, run for the same simulated time, must neither
+  // blow up (the stepper's guards throw on a runaway overlap or a non-finite value) nor lose
+  // more energy than second order allows from the error at the paper's step.
+  const EnergyRecord full = run_frictionless(kDt, kSteps / 4);
+  const EnergyRecord twice = run_frictionless(2 * kDt, kSteps / 8);
+  const EnergyRecord four = run_frictionless(4 * kDt, kSteps / 16);
+  report("energy_frictionless_max_rel_deviation_2dt", twice.max_deviation);
+  report("energy_frictionless_max_rel_deviation_4dt", four.max_deviation);
+  report("energy_frictionless_final_rel_drift_2dt", twice.final_drift);
+  report("energy_frictionless_final_rel_drift_4dt", four.final_drift);
+  for (const EnergyRecord* r : {&twice, &four}) ASSERT_TRUE(std::isfinite(r->max_deviation));
+  // Second order: 4 and 16 times the error at dt, with a factor 2 for the chaotic spread of the
+  // hardest collisions (see the convergence test above).
+  EXPECT_LT(twice.max_deviation, 2 * 4 * std::max(full.max_deviation, 1.5e-3));
+  EXPECT_LT(four.max_deviation, 2 * 16 * std::max(full.max_deviation, 1.5e-3));
+}
+
 /// Spring stiffness and history of every touching contact, indexed i n + j for pairs and
 /// n^2 + side n + k for bead k on a wall.
 struct SpringSnapshot {
