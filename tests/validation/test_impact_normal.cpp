@@ -271,7 +271,7 @@ TEST(ChungOoiTest3Convergence, RestitutionErrorIsFirstOrderInDt) {
   EXPECT_LT(err[1] / err[2], 2.8);
 }
 
-// The paper's bead (r = 0.3 mm glass, material defaults: e = 0.950097 from beta = 0.0163,
+// The paper's bead (r = 0.3 mm glass, material defaults: e = 0.9500746 from beta = 0.0163,
 // friction and rolling resistance irrelevant for a head-on impact, air damping 1e-7 kg/s) at
 // 1 m/s and the paper's dt = 8e-8 s, i.e. only ~23 steps per contact on a bead and ~30 on a wall.
 // Tolerances here are what that step allows, not the 0.5 % target; the measured errors are

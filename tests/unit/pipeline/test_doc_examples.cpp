@@ -9,12 +9,15 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
+#include "dem/material.hpp"
 #include "io/scene_json.hpp"
 #include "pipeline/graph/campaign.hpp"
 #include "pipeline/workflow/parse_workflow.hpp"
@@ -132,6 +135,39 @@ TEST(DocExamples, EveryValueQuotedInTheWorkflowTablesValidates) {
   // tables changed shape and this test no longer reads them.
   EXPECT_GE(values.size(), 8u);
   for (const auto& [e, doc] : values) expect_valid_workflow(e, doc);
+}
+
+TEST(DocExamples, TheDocumentedMaterialAndIntegrationDefaultsAreTheCodes) {
+  // The default column of the `material` and `integration` tables starts with the number the
+  // reader uses when the key is absent.
+  const Workflow w = parse_workflow(json::object(), "defaults");
+  const dem::Material& m = w.samples.packing.material;
+  const dem::StepSettings& st = w.samples.packing.settings;
+  const std::map<std::string, double> code = {{"youngs_modulus", m.youngs_modulus},
+                                              {"poisson_ratio", m.poisson_ratio},
+                                              {"density", m.density},
+                                              {"friction", m.friction},
+                                              {"rolling_friction", m.rolling_friction},
+                                              {"restitution", m.restitution},
+                                              {"air_damping", m.air_damping},
+                                              {"dt", st.dt},
+                                              {"skin", st.skin},
+                                              {"overlap_limit", st.overlap_limit}};
+  const std::vector<std::string> lines = document_lines("workflow-format.md");
+  const std::regex row(R"(^\| `(\w+)` \| ([-+0-9.eE]+)[ |])");
+  std::string section;
+  std::set<std::string> seen;
+  for (const std::string& line : lines) {
+    if (line.rfind("### `", 0) == 0) section = line;
+    if (section != "### `material`" && section != "### `integration`") continue;
+    std::smatch match;
+    if (!std::regex_search(line, match, row) || !code.count(match[1])) continue;
+    const double documented = std::stod(match[2]);
+    EXPECT_NEAR(documented, code.at(match[1]), 1e-9 * std::abs(code.at(match[1])))
+        << "docs/workflow-format.md, " << match[1] << ": documented " << match[2].str();
+    seen.insert(match[1]);
+  }
+  EXPECT_EQ(seen.size(), code.size()) << "a default row is missing or changed shape";
 }
 
 TEST(DocExamples, EveryDocumentedFrequencyFormIsAccepted) {
