@@ -17,6 +17,9 @@
 #   STEPS       timed steps per run (3000)     WARMUP  untimed steps first (200)
 #   ROUNDS      rounds, at least 3 (3)         MPIRUN_FLAGS  extra mpirun flags ("")
 #   SETTLE_S    pause before each run [s] (1)
+#   SPREAD_LIMIT  largest max/min over the rounds of any series before a warning (1.15)
+# A wider sample for the cost's growth with the bead count: grainsweep bench tile 4 -o
+# packed_65600.json writes the scene tiled 4 x 4 (65,600 beads); then SCENE=packed_65600.json.
 set -euo pipefail
 
 source "$(dirname "$0")/common.sh"
@@ -96,6 +99,17 @@ echo "medians over $rounds rounds (particle-steps/s):"
 printf '  1 core : grainsweep %s  LIGGGHTS %s  ratio %s\n' "$(median "${gs1[@]}")" "$(median "${lg1[@]}")" "$(median "${r1[@]}")"
 printf '  2 cores: grainsweep %s  LIGGGHTS %s  ratio %s\n' "$(median "${gs2[@]}")" "$(median "${lg2[@]}")" "$(median "${r2[@]}")"
 printf '  grainsweep 2 threads / 1 thread: %s (per round: %s)\n' "$(median "${s2[@]}")" "${s2[*]}"
+# A median hides a disturbed round, not a disturbed run: say when the rounds disagree.
+limit=${SPREAD_LIMIT:-1.15}
+for series in "grainsweep 1 thread:gs1" "LIGGGHTS 1 process:lg1" "grainsweep 2 threads:gs2" \
+  "LIGGGHTS 2 processes:lg2" "grainsweep 2 / 1 threads:s2"; do
+  name=${series%%:*}
+  declare -n values=${series##*:}
+  sp=$(spread "${values[@]}")
+  awk -v s="$sp" -v l="$limit" 'BEGIN { exit !(s > l) }' &&
+    printf 'WARNING: %s varies by a factor %s over the rounds (above SPREAD_LIMIT=%s): the machine was disturbed, rerun\n' "$name" "$sp" "$limit"
+  unset -n values
+done
 echo
 echo "grainsweep skipping variants, 1 thread, once each (particle-steps/s):"
 for v in no-rolling frictionless no-damping; do

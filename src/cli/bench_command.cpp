@@ -13,6 +13,7 @@
 #include "cli/option_checks.hpp"
 #include "core/error.hpp"
 #include "dem/build/random_packing.hpp"
+#include "dem/build/tile.hpp"
 #include "dem/neighbor/spatial_order.hpp"
 #include "dem/observe/observables.hpp"
 #include "dem/simd/simd_level.hpp"
@@ -212,6 +213,31 @@ void add_bench_command(CLI::App& app) {
   run->callback([r] { run_bench(*r); });
 
   add_bench_kernel_command(*bench);
+
+  struct TileOptions {
+    std::string scene = "data/bench/packed_4100.json", out;
+    int copies = 4;
+  };
+  auto t = std::make_shared<TileOptions>();
+  CLI::App* tile = bench->add_subcommand(
+      "tile",
+      "Write copies x copies images of a packed scene side by side in x and z (same height, "
+      "copies^2 times the beads), for the cost's growth with the bead count");
+  tile->add_option("--scene", t->scene, "Scene JSON")->capture_default_str()->check(input_file());
+  tile->add_option("copies", t->copies, "Copies per side")
+      ->required()
+      ->check(integer_in(1, 1000, "a copy count"));
+  tile->add_option("--out,-o", t->out, "Output scene JSON")->required()->check(output_file());
+  tile->callback([t] {
+    const io::Scene in = io::load_scene(t->scene);
+    const dem::DemState s = dem::tiled(in.state, t->copies);
+    io::write_json_file(
+        t->out, io::scene_json(s, in.steps, in.threads,
+                               msg(in.description, "; tiled ", t->copies, " x ", t->copies, " (",
+                                   s.particles.size(), " beads)")));
+    std::printf("wrote %s: %zu beads in a %.4g x %.4g m cell\n", t->out.c_str(), s.particles.size(),
+                s.box.lx(), s.box.lz());
+  });
 
   auto scene = std::make_shared<std::string>("data/bench/packed_4100.json");
   auto out = std::make_shared<std::string>("packed_4100.data");

@@ -1,6 +1,7 @@
 add_library(grainsweep_dem STATIC
   block_schedule.cpp
   build/random_packing.cpp
+  build/tile.cpp
   contact/contact_model.cpp
   neighbor/cell_grid.cpp
   neighbor/contact_candidates.cpp
