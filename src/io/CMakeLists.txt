@@ -7,7 +7,7 @@ add_library(grainsweep_io STATIC
   csv_writer.cpp
   lammps_data.cpp
   scene_writer.cpp
-  hdf5/atomic_write.cpp
+  atomic_write.cpp
   hdf5/checkpoint.cpp
   hdf5/h5_handle.cpp
   hdf5/motion_law_h5.cpp

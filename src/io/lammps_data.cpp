@@ -2,11 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 #include "core/error.hpp"
+#include "io/atomic_write.hpp"
 
 namespace gs::io {
 
@@ -25,9 +26,7 @@ double bead_density(const dem::DemState& s, std::size_t k) {
 }  // namespace
 
 void write_lammps_data(const std::string& path, const dem::DemState& s) {
-  const std::string temporary = path + ".tmp";
-  std::ofstream out(temporary, std::ios::trunc);
-  if (!out) throw InputError(msg(temporary, ": cannot open for writing"));
+  std::ostringstream out;
   out.precision(std::numeric_limits<double>::max_digits10);
   const dem::Particles& p = s.particles;
   out << "LIGGGHTS data file written by grainsweep (atom_style sphere, units si)\n\n";
@@ -46,9 +45,7 @@ void write_lammps_data(const std::string& path, const dem::DemState& s) {
     out << p.id[k] + 1 << ' ' << v.x() << ' ' << v.y() << ' ' << v.z() << ' ' << w.x() << ' '
         << w.y() << ' ' << w.z() << '\n';
   }
-  out.close();
-  if (!out || std::rename(temporary.c_str(), path.c_str()) != 0)
-    throw InputError(msg(path, ": could not finish writing"));
+  write_text_atomically(path, out.str());
 }
 
 }  // namespace gs::io

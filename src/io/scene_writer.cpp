@@ -1,9 +1,7 @@
 #include "io/scene_writer.hpp"
 
-#include <cstdio>
-#include <fstream>
-
 #include "core/error.hpp"
+#include "io/atomic_write.hpp"
 #include "io/scene_contacts.hpp"
 
 namespace gs::io {
@@ -52,15 +50,7 @@ Json scene_json(const dem::DemState& s, std::int64_t steps, int threads,
 }
 
 void write_json_file(const std::string& path, const Json& document) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    if (!out) throw InputError(msg(temporary, ": cannot open for writing"));
-    out << document.dump(1) << '\n';
-    if (!out) throw InputError(msg(temporary, ": write failed"));
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-    throw InputError(msg(path, ": could not rename the finished file into place"));
+  write_text_atomically(path, document.dump(1) + '\n');
 }
 
 }  // namespace gs::io

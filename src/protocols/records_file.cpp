@@ -1,7 +1,7 @@
 #include "protocols/records_file.hpp"
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 
 namespace gs::protocols {
 

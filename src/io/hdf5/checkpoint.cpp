@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "io/hdf5/h5_handle.hpp"
 #include "io/hdf5/motion_law_h5.hpp"
 #include "io/hdf5/state_layout.hpp"

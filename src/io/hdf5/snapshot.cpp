@@ -5,7 +5,7 @@
 
 #include "core/error.hpp"
 #include "dem/observe/observables.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "io/hdf5/h5_handle.hpp"
 #include "io/hdf5/state_layout.hpp"
 

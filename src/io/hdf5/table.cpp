@@ -3,7 +3,7 @@
 #include <set>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 
 namespace gs::io {
 

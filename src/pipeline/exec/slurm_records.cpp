@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 
 namespace gs::pipeline {
 
@@ -42,11 +42,7 @@ std::string slurm_dir(const CacheStore& store) {
 
 void write_text_atomically(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());
-  io::write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::write_text_atomically(path, text);
 }
 
 std::vector<SubmittedJob> read_submitted_jobs(const CacheStore& store, const std::string& key) {

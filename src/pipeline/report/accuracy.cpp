@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "pipeline/embedded_plot_script.hpp"
 #include "pipeline/report/csv_table.hpp"
 #include "pipeline/report/python_runner.hpp"
@@ -275,21 +275,13 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
   }
   for (const std::string& note : c.notes) md += "\n- " + note;
   md += "\n";
-  io::write_atomically(dir + "/accuracy.md", [&](const std::string& temporary) {
-    std::ofstream out(temporary);
-    out << md;
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::write_text_atomically(dir + "/accuracy.md", md);
 }
 
 int draw_accuracy_figure(const std::string& dir, const std::string& python) {
   const std::string interpreter = find_plotting_python(python);
   const std::string script = dir + "/plot_accuracy.py";
-  io::write_atomically(script, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out << kPlotAccuracyScript;
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::write_text_atomically(script, kPlotAccuracyScript);
   return run_child({interpreter, script, "--table", dir + "/accuracy.csv"});
 }
 

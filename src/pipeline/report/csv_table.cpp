@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "pipeline/hash/canonical_json.hpp"
 
 namespace gs::pipeline {

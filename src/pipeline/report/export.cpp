@@ -10,7 +10,7 @@
 #include <set>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "io/hdf5/checkpoint.hpp"
 #include "io/hdf5/snapshot.hpp"
 #include "pipeline/hash/sha256.hpp"
@@ -205,8 +205,10 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         Row row = at;
         for (const auto& [name, value] : a.summary.at("sample").items())
           row.emplace_back(name, json_cell(value));
-        // What the preparation cost: its stages may end early on their equilibrium criteria.
-        row.emplace_back("preparation_dem_steps", json_cell(store.manifest(n.key).at("dem_steps")));
+        // What the preparation cost (its stages may end early on their equilibrium criteria):
+        // the prepared state's step count, which a resumed preparation carries on.
+        row.emplace_back("preparation_dem_steps",
+                         json_cell(Json(load_entry_state(store, n.key).step)));
         samples.add(row);
         const std::string snap = dir + "/snapshots/" + file_stem(n.label);
         fs::create_directories(snap);
@@ -395,11 +397,7 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
   summary["power_laws"] = power_law_summary;
   summary["collapse"] = collapses;
   summary["sweeps"] = sweeps;
-  io::write_atomically(dir + "/summary.json", [&](const std::string& temporary) {
-    std::ofstream out(temporary);
-    out << summary.dump(2) << '\n';
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::write_text_atomically(dir + "/summary.json", summary.dump(2) + '\n');
   report.files.push_back("summary.json");
   return report;
 }

@@ -7,7 +7,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "pipeline/embedded_plot_script.hpp"
 #include "pipeline/report/python_runner.hpp"
 
@@ -37,11 +37,7 @@ ReportResult write_report(const Workflow& workflow, const Campaign& campaign, Ca
   fs::remove_all(dir + "/figures");
   result.exported = export_campaign(workflow, campaign, store, data);
   const std::string text = plot_script_text();
-  io::write_atomically(script, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::write_text_atomically(script, text);
   const int rc = run_child({result.python, script, "--data", data, "--to", dir});
   if (rc != 0)
     throw std::runtime_error(msg("the plotting script ", script, " (run by ", result.python,

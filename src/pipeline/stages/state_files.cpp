@@ -4,7 +4,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "io/hdf5/checkpoint.hpp"
 
 namespace gs::pipeline {
@@ -24,11 +24,7 @@ void save_checkpoint(const CacheStore& store, const std::string& key, const dem:
   const std::string dir = store.partial_dir(key);
   fs::create_directories(dir);
   io::write_checkpoint(dir + "/" + kCheckpointFile, state, extra);
-  io::write_atomically(dir + "/" + kProgressFile, [&](const std::string& temporary) {
-    std::ofstream out(temporary);
-    out << progress.dump() << '\n';
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::write_text_atomically(dir + "/" + kProgressFile, progress.dump() + '\n');
 }
 
 std::optional<Checkpoint> load_checkpoint(const CacheStore& store, const std::string& key,

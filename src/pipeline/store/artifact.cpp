@@ -1,7 +1,7 @@
 #include "pipeline/store/artifact.hpp"
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "io/hdf5/h5_handle.hpp"
 
 namespace gs::pipeline {

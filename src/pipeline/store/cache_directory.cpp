@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 
 namespace gs::pipeline {
 
@@ -75,11 +75,7 @@ void write_marker(const fs::path& p) {
                                  {"about",
                                   "a grainsweep cache: grainsweep writes and removes files "
                                   "only in directories that carry this file"}};
-  io::write_atomically((p / kCacheMarkerFile).string(), [&](const std::string& temporary) {
-    std::ofstream out(temporary);
-    out << marker.dump(2) << '\n';
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::write_text_atomically((p / kCacheMarkerFile).string(), marker.dump(2) + '\n');
 }
 
 void check_marker(const std::string& dir, const fs::path& p) {

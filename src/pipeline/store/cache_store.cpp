@@ -11,7 +11,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "pipeline/hash/canonical_json.hpp"
 #include "pipeline/hash/sha256.hpp"
 #include "pipeline/provenance.hpp"
@@ -152,11 +152,7 @@ void CacheStore::commit(const std::string& staging, const std::string& key, Json
   info["key"] = key;
   info["files"] = files;
   info["manifest_sha256"] = self_checksum(info);
-  io::write_atomically(staging + "/" + kManifest, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    out << info.dump(2) << '\n';
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::write_text_atomically(staging + "/" + kManifest, info.dump(2) + '\n');
   sync_directory(staging);
   const std::string target = entry_dir(key);
   fs::create_directories(fs::path(target).parent_path());

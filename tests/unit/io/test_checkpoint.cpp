@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "core/error.hpp"
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 #include "io/hdf5/h5_handle.hpp"
 #include "test_state.hpp"
 

@@ -1,4 +1,4 @@
-#include "io/hdf5/atomic_write.hpp"
+#include "io/atomic_write.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.hpp"
 
@@ -73,6 +74,15 @@ void write_atomically(const std::vector<AtomicOutput>& outputs) {
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string& temporary)>& write) {
   write_atomically(std::vector<AtomicOutput>{{path, write}});
+}
+
+void write_text_atomically(const std::string& path, std::string_view text) {
+  write_atomically(path, [&](const std::string& temporary) {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(msg(temporary, ": cannot open for writing"));
+    out.write(text.data(), std::streamsize(text.size()));
+    if (!out.flush()) throw InputError(msg(temporary, ": write failed"));
+  });
 }
 
 }  // namespace gs::io

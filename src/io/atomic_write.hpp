@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gs::io {
@@ -26,6 +27,9 @@ void write_atomically(const std::vector<AtomicOutput>& outputs);
 /// Single-file form.
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string& temporary)>& write);
+
+/// Writes `text` to `path` atomically, as bytes (no newline translation).
+void write_text_atomically(const std::string& path, std::string_view text);
 
 /// The temporary name used for `path`.
 std::string temporary_path(const std::string& path);
