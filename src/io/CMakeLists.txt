@@ -1,5 +1,6 @@
 add_library(grainsweep_io STATIC
   json_reader.cpp
+  material_json.cpp
   scene_json.cpp
   scene_contacts.cpp
   contact_csv.cpp

@@ -8,6 +8,7 @@
 #include "core/threads.hpp"
 #include "dem/build/random_packing.hpp"
 #include "dem/integrate/time_step_rule.hpp"
+#include "io/material_json.hpp"
 #include "io/scene_contacts.hpp"
 
 namespace gs::io {
@@ -66,21 +67,6 @@ MotionLaw parse_motion(JsonReader& r, Real position, Real t0, bool allow_servo) 
 }
 
 namespace {
-
-void parse_material(JsonReader& r, Material& m) {
-  m.youngs_modulus = r.positive_number("youngs_modulus", m.youngs_modulus);
-  m.poisson_ratio = r.number("poisson_ratio", m.poisson_ratio, -0.99, 0.5);
-  m.density = r.positive_number("density", m.density);
-  m.friction = r.number("friction", m.friction, 0);
-  m.rolling_friction = r.number("rolling_friction", m.rolling_friction, 0);
-  if (r.has("restitution") && r.has("damping_beta"))
-    r.fail("damping_beta", "both restitution and damping_beta", "only one of the two");
-  m.restitution = r.number("restitution", m.restitution, 1e-6, 1.0);
-  if (r.has("damping_beta"))
-    m.restitution = restitution_from_beta(r.number("damping_beta", 0, 0, 0.999));
-  m.air_damping = r.number("air_damping", m.air_damping, 0);
-  r.finish();
-}
 
 void parse_wall(JsonReader& r, Wall& w, bool top, Real t0) {
   w.y = r.required_number("y");

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "dem/integrate/time_step_rule.hpp"
+#include "io/material_json.hpp"
 #include "io/scene_json.hpp"
 
 namespace gs::pipeline {
@@ -81,31 +82,6 @@ std::vector<Real> positive_series(JsonReader& r, const std::string& key,
            "an array of " + what + "s or an object {\"from\", \"to\", \"count\"} (log-spaced)");
   }
   return out;
-}
-
-void parse_material(JsonReader& r, dem::Material& m) {
-  m.youngs_modulus = r.positive_number("youngs_modulus", m.youngs_modulus);
-  m.poisson_ratio = r.number("poisson_ratio", m.poisson_ratio, -1.0, 0.5);
-  if (!(m.poisson_ratio > -1 && m.poisson_ratio < 0.5))
-    r.fail(
-        "poisson_ratio", msg(m.poisson_ratio),
-        "a value in (-1, 0.5): outside it a bulk or shear modulus would be negative or infinite");
-  m.density = r.positive_number("density", m.density);
-  m.friction = r.number("friction", m.friction, 0.0);
-  m.rolling_friction = r.number("rolling_friction", m.rolling_friction, 0.0);
-  if (r.has("restitution") && r.has("loss_coefficient"))
-    r.fail("loss_coefficient", "both restitution and loss_coefficient",
-           "one of them (they are two forms of the same damping)");
-  m.restitution = r.number("restitution", m.restitution, 0.0, 1.0);
-  if (!(m.restitution > 0))
-    r.fail("restitution", msg(m.restitution), "a restitution coefficient in (0, 1]");
-  if (r.has("loss_coefficient")) {
-    const Real beta = r.number("loss_coefficient", 0.0163, 0.0, 1.0);
-    if (!(beta < 1)) r.fail("loss_coefficient", msg(beta), "|beta| in [0, 1)");
-    m.restitution = dem::restitution_from_beta(beta);
-  }
-  m.air_damping = r.number("air_damping", m.air_damping, 0.0);
-  r.finish();
 }
 
 void parse_integration(JsonReader& r, dem::StepSettings& s) {
@@ -483,7 +459,7 @@ Workflow parse_workflow(const io::Json& document, const std::string& fallback_na
   if (w.name.empty()) root.fail("name", "\"\"", "a non-empty campaign name");
   w.description = root.string("description", "");
   // Material and integration first: the sample and sweep checks depend on them.
-  if (auto m = root.object("material")) parse_material(*m, w.samples.packing.material);
+  if (auto m = root.object("material")) io::parse_material(*m, w.samples.packing.material);
   if (auto m = root.object("integration")) parse_integration(*m, w.samples.packing.settings);
   {
     auto s = root.object("samples");
