@@ -4,7 +4,7 @@
 usage: scripts/reference_table.py EXPORT_DIR OUT.csv
 
 For every peak of every sweep in EXPORT_DIR/peaks.csv: the sweep's stress, amplitude and mean
-drive strain; the peak frequency and its 1 sigma (cubic fit), epsilon_local at the peak, Q; and
+drive strain; the peak frequency and its 1 sigma (cubic fit), epsilon_local at the peak and its 1 sigma, Q; and
 <Z_c>, <SCR> and the bottom-wall confinement at the frequency step nearest the peak (from the
 sweep's spectrum table); plus the sweep's frequency steps, DEM steps and simulated time (from
 summary.json's per-sweep cost; for a sweep stored before sweeps recorded it, the spectrum's
@@ -36,7 +36,7 @@ def main():
         peaks = list(csv.DictReader(f))
     header = [
         "sweep", "stress_Pa", "amplitude_m", "drive_strain", "mode", "omega_rad_s",
-        "omega_uncertainty_rad_s", "local_strain_at_peak", "q_factor", "coordination_at_peak",
+        "omega_uncertainty_rad_s", "local_strain_at_peak", "local_strain_uncertainty", "q_factor", "coordination_at_peak",
         "slipping_ratio_at_peak", "confined_at_peak", "frequency_steps", "dem_steps",
         "simulated_time_s",
     ]
@@ -62,7 +62,8 @@ def main():
                 sim = dem * dt
             w.writerow([
                 p["sweep"], p["stress_Pa"], p["amplitude_m"], p["drive_strain"], p["peak"],
-                p["omega_rad_s"], p["omega_uncertainty_rad_s"], p["height"], p["q_factor"],
+                p["omega_rad_s"], p["omega_uncertainty_rad_s"], p["height"],
+                p.get("height_uncertainty", "nan"), p["q_factor"],
                 near.get("coordination", "nan"), near.get("slipping_ratio", "nan"),
                 near.get("confined", "nan"), steps, dem, repr(sim),
             ])
