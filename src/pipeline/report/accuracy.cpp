@@ -98,6 +98,7 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
     m.local_strain = column(t, "height")[k];
     m.local_strain_uncertainty = column(t, "height_uncertainty")[k];
     m.q_factor = column(t, "q_factor")[k];
+    m.refined = column(t, "refined")[k] != 0;
     std::size_t best = 0;
     for (std::size_t j = 1; j < so.size(); ++j)
       if (std::abs(so[j] - m.omega) < std::abs(so[best] - m.omega)) best = j;
@@ -137,8 +138,9 @@ AccuracyComparison compare_sweeps(const Campaign& c, const CacheStore& store, in
       out.notes.push_back(msg(vn.label, ": not compared: ", e.what()));
       continue;
     }
+    std::erase_if(ref.peaks, [](const SweepMeasurement& m) { return !m.refined; });
     if (ref.peaks.empty())
-      out.notes.push_back(msg(c.nodes[r].label, ": the reference has no peak"));
+      out.notes.push_back(msg(c.nodes[r].label, ": the reference has no peak the cubic placed"));
     for (int mode = 0; mode < modes && std::size_t(mode) < ref.peaks.size(); ++mode) {
       AccuracyRow row;
       row.reference = reference;
@@ -165,7 +167,7 @@ AccuracyComparison compare_sweeps(const Campaign& c, const CacheStore& store, in
         row.omega_error = (best->omega - row.ref.omega) / row.ref.omega;
         row.strain_error = (best->local_strain - row.ref.local_strain) / row.ref.local_strain;
       } else {
-        row.var = {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN};
+        row.var = {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, false};
         row.omega_error = row.strain_error = kNaN;
         out.notes.push_back(msg(vn.label, ": no peak to compare with mode ", mode));
       }

@@ -19,6 +19,7 @@ struct SweepMeasurement {
   double local_strain_uncertainty = 0;          ///< its 1 sigma from the cubic fit
   double q_factor = 0;                          ///< NaN when the half-power width is unresolved
   double coordination = 0, slipping_ratio = 0;  ///< <Z_c>, <SCR> at the step nearest the peak
+  bool refined = true;  ///< the cubic placed the peak (else omega is a grid point)
 };
 
 struct SweepCost {
@@ -51,7 +52,8 @@ struct AccuracyComparison {
 };
 
 /// Compares every variant with its reference over their first `modes` resonances (the
-/// reference's peaks by increasing frequency; the variant's nearest peak to each). A pair whose
+/// reference's peaks that the cubic placed, by increasing frequency: a maximum it could not place
+/// is no measurement to compare with; the variant's nearest peak to each). A pair whose
 /// nodes are not in the cache (not run, or failed) is listed in `notes` instead.
 AccuracyComparison compare_sweeps(const Campaign& campaign, const CacheStore& store, int modes = 2);
 
