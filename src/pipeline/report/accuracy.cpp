@@ -1,5 +1,6 @@
 #include "pipeline/report/accuracy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -138,9 +139,16 @@ AccuracyComparison compare_sweeps(const Campaign& c, const CacheStore& store, in
       out.notes.push_back(msg(vn.label, ": not compared: ", e.what()));
       continue;
     }
-    std::erase_if(ref.peaks, [](const SweepMeasurement& m) { return !m.refined; });
+    // A maximum the cubic could not place is no measurement to compare with, unless the
+    // reference has nothing better (a short grid): then its grid maxima are used, and said.
+    if (std::any_of(ref.peaks.begin(), ref.peaks.end(),
+                    [](const SweepMeasurement& m) { return m.refined; }))
+      std::erase_if(ref.peaks, [](const SweepMeasurement& m) { return !m.refined; });
+    else if (!ref.peaks.empty())
+      out.notes.push_back(
+          msg(c.nodes[r].label, ": no peak the cubic placed; compared at its grid maxima"));
     if (ref.peaks.empty())
-      out.notes.push_back(msg(c.nodes[r].label, ": the reference has no peak the cubic placed"));
+      out.notes.push_back(msg(c.nodes[r].label, ": the reference has no peak"));
     for (int mode = 0; mode < modes && std::size_t(mode) < ref.peaks.size(); ++mode) {
       AccuracyRow row;
       row.reference = reference;

@@ -52,8 +52,8 @@ struct AccuracyComparison {
 };
 
 /// Compares every variant with its reference over their first `modes` resonances (the
-/// reference's peaks that the cubic placed, by increasing frequency: a maximum it could not place
-/// is no measurement to compare with; the variant's nearest peak to each). A pair whose
+/// reference's peaks that the cubic placed, by increasing frequency, or its grid maxima when the
+/// cubic placed none; the variant's nearest peak to each). A pair whose
 /// nodes are not in the cache (not run, or failed) is listed in `notes` instead.
 AccuracyComparison compare_sweeps(const Campaign& campaign, const CacheStore& store, int modes = 2);
 
