@@ -100,12 +100,14 @@ class Run {
 
   /// Orders the DEM nodes waiting for a state: the one heading the longest chain of DEM work
   /// first, so that a campaign's longest node does not start last and set its wall time alone.
+  /// `lower(a, b)`: node a has the lower priority (the shorter chain; on a tie, the later node).
   struct LongestChainFirst {
     const std::vector<double>* chain;
-    bool operator()(const Msg& a, const Msg& b) const {
-      const double ca = (*chain)[a.node], cb = (*chain)[b.node];
-      return ca != cb ? ca < cb : a.node > b.node;
+    bool lower(std::size_t a, std::size_t b) const {
+      const double ca = (*chain)[a], cb = (*chain)[b];
+      return ca != cb ? ca < cb : a > b;
     }
+    bool operator()(const Msg& a, const Msg& b) const { return lower(a.node, b.node); }
   };
   using DemQueue = flow::priority_queue_node<Msg, LongestChainFirst>;
   using DemJoin = flow::join_node<std::tuple<Msg, Token>, flow::reserving>;
@@ -113,8 +115,7 @@ class Run {
 
   /// Bead-steps of each node plus those of its longest chain of consumers (nodes are in
   /// topological order, so consumers come later).
-  std::vector<double> chain_work() const {
-    const auto consumers = c_.consumers();
+  std::vector<double> chain_work(const std::vector<std::vector<std::size_t>>& consumers) const {
     std::vector<double> chain(c_.nodes.size(), 0.0);
     for (std::size_t k = c_.nodes.size(); k-- > 0;) {
       double below = 0.0;
@@ -130,9 +131,10 @@ class Run {
     flow::graph g;
     const std::size_t n = c_.nodes.size();
     const auto consumers = c_.consumers();
-    const std::vector<double> chain = chain_work();
+    const std::vector<double> chain = chain_work(consumers);
+    const LongestChainFirst order{&chain};
     flow::buffer_node<Token> pool(g);
-    DemQueue dem_queue(g, LongestChainFirst{&chain});
+    DemQueue dem_queue(g, order);
     DemJoin dem_join(g);
     std::vector<std::unique_ptr<Gate>> gates(n);
     std::vector<std::unique_ptr<Work>> works(n);
@@ -155,9 +157,8 @@ class Run {
     std::vector<std::size_t> by_chain;
     for (std::size_t k = 0; k < n; ++k)
       if (c_.nodes[k].dem()) by_chain.push_back(k);
-    std::sort(by_chain.begin(), by_chain.end(), [&](std::size_t a, std::size_t b) {
-      return LongestChainFirst{&chain}(Msg{a, true, ""}, Msg{b, true, ""});
-    });
+    std::sort(by_chain.begin(), by_chain.end(),
+              [&](std::size_t a, std::size_t b) { return order.lower(a, b); });
     std::vector<flow::node_priority_t> priority(n, flow::no_priority);
     for (std::size_t rank = 0; rank < by_chain.size(); ++rank)
       priority[by_chain[rank]] = flow::node_priority_t(rank + 1);
