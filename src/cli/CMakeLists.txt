@@ -4,13 +4,15 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_DEFAULT_SCEN
 configure_file(embedded_defaults.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/embedded_defaults.hpp @ONLY)
 
 add_executable(grainsweep main.cpp option_checks.cpp stop_signals.cpp scene_command.cpp bench_command.cpp bench_kernel.cpp
-  import_command.cpp protocol_command.cpp run_command.cpp slurm_options.cpp node_command.cpp
-  workflow_commands.cpp report_command.cpp accuracy_command.cpp version.cpp)
+  import_command.cpp version.cpp)
 target_include_directories(grainsweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(grainsweep PRIVATE grainsweep_io grainsweep_protocols grainsweep_analysis
   grainsweep_build_info CLI11::CLI11)
-# The workflow commands (run, validate, status, export, gc) need the workflow engine.
+# The workflow commands (protocol, run, node, validate, status, export, gc, report, bench
+# accuracy) need the workflow engine.
 if(TARGET grainsweep_pipeline)
+  target_sources(grainsweep PRIVATE protocol_command.cpp campaign_runner.cpp run_command.cpp
+    slurm_options.cpp node_command.cpp workflow_commands.cpp report_command.cpp accuracy_command.cpp)
   target_link_libraries(grainsweep PRIVATE grainsweep_pipeline)
   target_compile_definitions(grainsweep PRIVATE GS_WITH_PIPELINE=1)
 endif()

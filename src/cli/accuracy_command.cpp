@@ -1,20 +1,16 @@
 #include "cli/accuracy_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#ifdef GS_WITH_PIPELINE
-
-#include <cmath>
 #include <memory>
 #include <set>
 #include <stdexcept>
 
+#include "cli/campaign_runner.hpp"
+#include "cli/command_exit.hpp"
 #include "cli/option_checks.hpp"
-#include "cli/stop_signals.hpp"
 #include "core/error.hpp"
-#include "pipeline/campaign_run.hpp"
-#include "pipeline/exec/console_observer.hpp"
 #include "pipeline/report/accuracy.hpp"
 #include "pipeline/workflow/workflow_source.hpp"
 
@@ -46,21 +42,12 @@ int accuracy(const AccuracyCli& o) {
               w.workflow.name.c_str(), w.source.c_str(), w.campaign.nodes.size(), o.cache.c_str());
   std::fflush(stdout);
   if (!o.from_cache) {
-    pipeline::ConsoleObserver console(stdout, o.interval, false);
-    pipeline::RunReport report;
-    int signal_exit = 0;
-    {
-      StopOnSignals stop([] { return std::string("the accuracy campaign"); });
-      pipeline::RunOptions options;
-      options.threads = o.threads;
-      options.interrupt = stop.flag();
-      report = pipeline::run_campaign(w, {o.cache, false}, options, console);
-      signal_exit = stop.exit_code();
-    }
-    pipeline::print_run_summary(stdout, w.campaign, report);
-    if (signal_exit != 0) return signal_exit;
+    pipeline::RunOptions options;
+    options.threads = o.threads;
+    const LocalRun run = run_here(w, {o.cache, false}, options, o.interval, false);
+    if (run.signal_exit != 0) return run.signal_exit;
     // A variant that failed is reported beside the others, not in their place.
-    if (!report.complete())
+    if (!run.report.complete())
       std::printf("warning: the campaign is incomplete; the table compares what was computed\n");
   }
 
@@ -131,25 +118,7 @@ void add_accuracy_command(CLI::App& bench) {
   a->add_option("--python", opt->python, "Python interpreter with matplotlib");
   a->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
       ->capture_default_str();
-  a->callback([opt] {
-    const int code = accuracy(*opt);
-    std::fflush(stdout);
-    if (code != 0) std::exit(code);
-  });
+  exit_with(a, [opt] { return accuracy(*opt); });
 }
 
 }  // namespace gs::cli
-
-#else
-
-#include "cli/pipeline_unavailable.hpp"
-
-namespace gs::cli {
-
-void add_accuracy_command(CLI::App& bench) {
-  add_unavailable_command(bench, "accuracy", "Error against cost of sweep variants");
-}
-
-}  // namespace gs::cli
-
-#endif

@@ -2,6 +2,7 @@
 
 #include "cli/accuracy_command.hpp"
 #include "cli/bench_kernel.hpp"
+#include "cli/pipeline_unavailable.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -164,7 +165,11 @@ int run_bench(const RunOptions& o) {
 void add_bench_command(CLI::App& app) {
   CLI::App* bench = app.add_subcommand("bench", "Stepper benchmark on a dense packed scene");
   bench->require_subcommand(1);
+#ifdef GS_WITH_PIPELINE
   add_accuracy_command(*bench);
+#else
+  add_unavailable_command(*bench, "accuracy", "Error against cost of sweep variants");
+#endif
 
   auto p = std::make_shared<PrepareOptions>();
   CLI::App* prep = bench->add_subcommand("prepare", "Build and save the dense benchmark packing");

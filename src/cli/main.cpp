@@ -8,6 +8,7 @@
 #include "cli/bench_command.hpp"
 #include "cli/import_command.hpp"
 #include "cli/node_command.hpp"
+#include "cli/pipeline_unavailable.hpp"
 #include "cli/protocol_command.hpp"
 #include "cli/report_command.hpp"
 #include "cli/run_command.hpp"
@@ -23,11 +24,16 @@ int main(int argc, char** argv) {
   gs::cli::add_scene_command(app);
   gs::cli::add_bench_command(app);
   gs::cli::add_import_command(app);
+#ifdef GS_WITH_PIPELINE
   gs::cli::add_protocol_command(app);
   gs::cli::add_run_command(app);
   gs::cli::add_node_command(app);
   gs::cli::add_workflow_commands(app);
   gs::cli::add_report_command(app);
+#else
+  for (const char* name : {"protocol", "run", "node"})
+    gs::cli::add_unavailable_command(app, name, "not in this build");
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ValidationError& e) {

@@ -1,14 +1,12 @@
 #include "cli/node_command.hpp"
 
-#include <cstdio>
-#include <cstdlib>
-
-#ifdef GS_WITH_PIPELINE
-
 #include <atomic>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <memory>
 
+#include "cli/command_exit.hpp"
 #include "pipeline/exec/console_observer.hpp"
 #include "pipeline/exec/node_runner.hpp"
 #include "pipeline/store/cache_lock.hpp"
@@ -127,26 +125,7 @@ void add_node_command(CLI::App& app) {
   cmd->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->callback([opt] {
-    const int code = run_node(*opt);
-    std::fflush(stdout);
-    std::fflush(stderr);
-    if (code != 0) std::exit(code);
-  });
+  exit_with(cmd, [opt] { return run_node(*opt); });
 }
 
 }  // namespace gs::cli
-
-#else
-
-#include "cli/pipeline_unavailable.hpp"
-
-namespace gs::cli {
-
-void add_node_command(CLI::App& app) {
-  add_unavailable_command(app, "node", "Compute one node of a campaign (not in this build)");
-}
-
-}  // namespace gs::cli
-
-#endif

@@ -1,11 +1,10 @@
 #include "cli/report_command.hpp"
 
-#ifdef GS_WITH_PIPELINE
-
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 
+#include "cli/command_exit.hpp"
 #include "pipeline/report/report.hpp"
 #include "pipeline/store/cache_lock.hpp"
 #include "pipeline/workflow/workflow_source.hpp"
@@ -58,21 +57,7 @@ void add_report_command(CLI::App& app) {
                 "Python interpreter with matplotlib (default: GRAINSWEEP_PYTHON, else the first "
                 "of /usr/bin/python3, python3, python that imports it)");
   r->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
-  r->callback([opt] {
-    const int code = report(*opt);
-    std::fflush(stdout);
-    if (code != 0) std::exit(code);
-  });
+  exit_with(r, [opt] { return report(*opt); });
 }
 
 }  // namespace gs::cli
-
-#else
-
-namespace gs::cli {
-
-void add_report_command(CLI::App&) {}
-
-}  // namespace gs::cli
-
-#endif

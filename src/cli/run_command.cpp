@@ -1,15 +1,13 @@
 #include "cli/run_command.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-
-#ifdef GS_WITH_PIPELINE
-
-#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
 
+#include "cli/command_exit.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/slurm_options.hpp"
 #include "cli/stop_signals.hpp"
@@ -151,25 +149,7 @@ void add_run_command(CLI::App& app) {
       ->capture_default_str()
       ->check(positive_real("an interval", "s", 1e6));
   add_executor_options(cmd, opt->executor);
-  cmd->callback([opt] {
-    const int code = run(*opt);
-    std::fflush(stdout);
-    if (code != 0) std::exit(code);
-  });
+  exit_with(cmd, [opt] { return run(*opt); });
 }
 
 }  // namespace gs::cli
-
-#else
-
-#include "cli/pipeline_unavailable.hpp"
-
-namespace gs::cli {
-
-void add_run_command(CLI::App& app) {
-  add_unavailable_command(app, "run", "Run a campaign (not in this build)");
-}
-
-}  // namespace gs::cli
-
-#endif

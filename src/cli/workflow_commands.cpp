@@ -2,12 +2,10 @@
 
 #include <cstdio>
 #include <cstdlib>
-
-#ifdef GS_WITH_PIPELINE
-
 #include <filesystem>
 #include <memory>
 
+#include "cli/command_exit.hpp"
 #include "cli/option_checks.hpp"
 #include "pipeline/exec/console_observer.hpp"
 #include "pipeline/exec/executor.hpp"
@@ -122,11 +120,7 @@ void add_workflow_commands(CLI::App& app) {
   e->add_option("--to", opt->to, "Target directory")->required()->check(output_directory());
   e->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
   e->add_flag("--wait", opt->wait, "Wait while gc holds the cache");
-  e->callback([opt] {
-    const int code = export_results(*opt);
-    std::fflush(stdout);
-    if (code != 0) std::exit(code);
-  });
+  exit_with(e, [opt] { return export_results(*opt); });
 
   CLI::App* g = app.add_subcommand(
       "gc", "Remove the cache entries that none of the given workflows references");
@@ -140,13 +134,3 @@ void add_workflow_commands(CLI::App& app) {
 }
 
 }  // namespace gs::cli
-
-#else
-
-namespace gs::cli {
-
-void add_workflow_commands(CLI::App&) {}
-
-}  // namespace gs::cli
-
-#endif

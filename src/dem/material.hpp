@@ -24,6 +24,20 @@ struct Material {
   Real air_damping = 1e-7;          ///< gamma_a, force -gamma_a v on every bead [kg/s]
 };
 
+/// Calls f(name, member) for every stored member of the material, under the name every format
+/// uses for it (scene and workflow JSON, checkpoint attributes, cache keys), so that a writer and
+/// its reader walk the same list. `M` is Material or const Material.
+template <class M, class F>
+void material_fields(M& m, F&& f) {
+  f("youngs_modulus", m.youngs_modulus);
+  f("poisson_ratio", m.poisson_ratio);
+  f("density", m.density);
+  f("friction", m.friction);
+  f("rolling_friction", m.rolling_friction);
+  f("restitution", m.restitution);
+  f("air_damping", m.air_damping);
+}
+
 /// beta = ln e / sqrt(ln^2 e + pi^2) (paper, after Eq. 5); negative for e < 1, 0 for e = 1.
 inline Real damping_beta(Real restitution) {
   const Real log_e = std::log(restitution);

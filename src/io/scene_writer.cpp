@@ -17,13 +17,7 @@ Json scene_json(const dem::DemState& s, std::int64_t steps, int threads,
   const dem::Material& m = s.material;
   Json doc;
   doc["description"] = description;
-  doc["material"] = {{"youngs_modulus", m.youngs_modulus},
-                     {"poisson_ratio", m.poisson_ratio},
-                     {"density", m.density},
-                     {"friction", m.friction},
-                     {"rolling_friction", m.rolling_friction},
-                     {"restitution", m.restitution},
-                     {"air_damping", m.air_damping}};
+  dem::material_fields(m, [&](const char* key, Real value) { doc["material"][key] = value; });
   doc["box"] = {{"lx", s.box.lx()}, {"lz", s.box.lz()}};
   doc["walls"] = {{"bottom", {{"y", s.walls[0].y}}}, {"top", {{"y", s.walls[1].y}}}};
   for (int side = 0; side < 2; ++side) {

@@ -4,13 +4,9 @@ add_library(grainsweep_protocols STATIC
   packing.cpp
   preparation.cpp
   quasistatic.cpp
-  records_file.cpp
-  records_h5.cpp
-  results_files.cpp
   stage_context.cpp
   stage_runner.cpp
 )
-# io sits below protocols (ARCHITECTURE.md): the records' HDF5 form uses its helpers.
 # analysis (pure functions on arrays) gives the AC step its steady-state test.
 target_link_libraries(grainsweep_protocols PUBLIC grainsweep_dem grainsweep_io grainsweep_analysis
   nlohmann_json::nlohmann_json)

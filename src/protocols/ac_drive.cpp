@@ -6,70 +6,28 @@
 #include <numbers>
 
 #include "analysis/steady_state.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "dem/observe/observables.hpp"
 #include "dem/walls/wall_motion.hpp"
 
 namespace gs::protocols {
 
-using nlohmann::json;
+namespace {
+constexpr EnumName<BottomBoundary> kBoundaryNames[] = {
+    {BottomBoundary::period_servo, "period_servo"},
+    {BottomBoundary::reference_servo, "reference_servo"},
+    {BottomBoundary::fixed, "fixed"}};
+}  // namespace
 
 const char* to_string(BottomBoundary b) {
-  switch (b) {
-    case BottomBoundary::period_servo:
-      return "period_servo";
-    case BottomBoundary::reference_servo:
-      return "reference_servo";
-    case BottomBoundary::fixed:
-      return "fixed";
-  }
-  return "?";
+  return enum_name(kBoundaryNames, b);
 }
 
 BottomBoundary bottom_boundary_from_string(const std::string& name) {
-  for (BottomBoundary b :
-       {BottomBoundary::period_servo, BottomBoundary::reference_servo, BottomBoundary::fixed})
-    if (name == to_string(b)) return b;
+  if (const auto b = enum_from_name(kBoundaryNames, name)) return *b;
   throw InputError(
       msg("bottom boundary \"", name, "\": expected period_servo, reference_servo or fixed"));
-}
-
-json AcStepRecord::to_json() const {
-  return {{"stress_Pa", stress},
-          {"omega_rad_s", omega},
-          {"amplitude_m", amplitude},
-          {"drive_strain", drive_strain},
-          {"start_time_s", start_time},
-          {"mean_height_m", mean_height},
-          {"periods", periods},
-          {"averaging_periods", averaging_periods},
-          {"samples_per_period", samples_per_period},
-          {"settled", settled},
-          {"layer_beads", layer_beads},
-          {"layer_mass_kg", layer_mass},
-          {"sample_mass_kg", sample_mass},
-          {"bottom_mean_stress_Pa", bottom_mean_stress},
-          {"bottom_period_min_Pa", bottom_period_min},
-          {"bottom_period_max_Pa", bottom_period_max},
-          {"top_mean_stress_Pa", top_mean_stress},
-          {"top_period_min_Pa", top_period_min},
-          {"top_period_max_Pa", top_period_max},
-          {"bottom_travel_m", bottom_travel},
-          {"confined", confined},
-          {"drives", drives},
-          {"dem_steps", dem_steps},
-          {"wall_seconds", wall_seconds},
-          {"time_s", time},
-          {"layer_height_m", layer_height},
-          {"coordination", coordination},
-          {"slipping_ratio", slipping_ratio},
-          {"layer_kinetic_J", layer_kinetic},
-          {"total_kinetic_J", total_kinetic},
-          {"bottom_y_m", bottom_y},
-          {"top_y_m", top_y},
-          {"bottom_stress_Pa", bottom_stress},
-          {"top_stress_Pa", top_stress},
-          {"slab_y_m", slab_y}};
 }
 
 namespace {

@@ -111,7 +111,6 @@ struct AcStepRecord {
   Real layer_mass = 0;                          ///< [kg]
   Real sample_mass = 0;                         ///< M_g [kg]
   double wall_seconds = 0;
-  nlohmann::json to_json() const;  ///< all series included
 };
 
 /// Drives the top wall with A sin(omega (t - t0)) for N periods while the bottom wall holds sigma

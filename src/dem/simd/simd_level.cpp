@@ -2,21 +2,17 @@
 
 #include <cstdlib>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "dem/simd/pair_kernel_avx512.hpp"
 
 namespace gs::dem {
 
 const char* isa_name(PairKernelIsa isa) {
-  switch (isa) {
-    case PairKernelIsa::avx512:
-      return "avx512";
-    case PairKernelIsa::avx2:
-      return "avx2";
-    case PairKernelIsa::scalar:
-      break;
-  }
-  return "scalar";
+  static constexpr EnumName<PairKernelIsa> kNames[] = {{PairKernelIsa::avx512, "avx512"},
+                                                       {PairKernelIsa::avx2, "avx2"},
+                                                       {PairKernelIsa::scalar, "scalar"}};
+  return enum_name(kNames, isa);
 }
 
 bool isa_available(PairKernelIsa isa) {

@@ -53,13 +53,7 @@ bool read_flag(const h5::Group& g, const char* name) {
 
 void write_material(const h5::Group& root, const Material& m) {
   const h5::Group g = root.create_group("material");
-  h5::write_attribute(g, "youngs_modulus", m.youngs_modulus);
-  h5::write_attribute(g, "poisson_ratio", m.poisson_ratio);
-  h5::write_attribute(g, "density", m.density);
-  h5::write_attribute(g, "friction", m.friction);
-  h5::write_attribute(g, "rolling_friction", m.rolling_friction);
-  h5::write_attribute(g, "restitution", m.restitution);
-  h5::write_attribute(g, "air_damping", m.air_damping);
+  material_fields(m, [&](const char* name, Real value) { h5::write_attribute(g, name, value); });
 }
 
 void write_settings(const h5::Group& root, const DemState& s) {
@@ -172,13 +166,8 @@ void check_header(const h5::Group& root) {
 Material read_material(const h5::Group& root) {
   const h5::Group g = root.open_group("material");
   Material m;
-  m.youngs_modulus = h5::read_double_attribute(g, "youngs_modulus");
-  m.poisson_ratio = h5::read_double_attribute(g, "poisson_ratio");
-  m.density = h5::read_double_attribute(g, "density");
-  m.friction = h5::read_double_attribute(g, "friction");
-  m.rolling_friction = h5::read_double_attribute(g, "rolling_friction");
-  m.restitution = h5::read_double_attribute(g, "restitution");
-  m.air_damping = h5::read_double_attribute(g, "air_damping");
+  material_fields(
+      m, [&](const char* name, Real& value) { value = h5::read_double_attribute(g, name); });
   return m;
 }
 

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "pipeline/exec/node_runner.hpp"
 
@@ -19,23 +20,12 @@ namespace flow = tbb::flow;
 using Clock = std::chrono::steady_clock;
 
 const char* to_string(NodeOutcome o) {
-  switch (o) {
-    case NodeOutcome::pending:
-      return "pending";
-    case NodeOutcome::cached:
-      return "cached";
-    case NodeOutcome::ran:
-      return "ran";
-    case NodeOutcome::interrupted:
-      return "interrupted";
-    case NodeOutcome::failed:
-      return "failed";
-    case NodeOutcome::skipped:
-      return "skipped";
-    case NodeOutcome::busy:
-      return "busy";
-  }
-  return "?";
+  static constexpr EnumName<NodeOutcome> kNames[] = {
+      {NodeOutcome::pending, "pending"}, {NodeOutcome::cached, "cached"},
+      {NodeOutcome::ran, "ran"},         {NodeOutcome::interrupted, "interrupted"},
+      {NodeOutcome::failed, "failed"},   {NodeOutcome::skipped, "skipped"},
+      {NodeOutcome::busy, "busy"}};
+  return enum_name(kNames, o);
 }
 
 int RunReport::count(NodeOutcome o) const {

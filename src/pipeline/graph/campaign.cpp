@@ -105,13 +105,16 @@ Campaign expand(const Workflow& w) {
   const std::int64_t beads = w.samples.packing.count;
 
   for (std::uint64_t seed : w.samples.seeds) {
-    const std::string s = "s" + std::to_string(seed);
+    const bool from_file = !w.samples.checkpoint.empty();
+    const std::string s = from_file ? "file" : "s" + std::to_string(seed);
     protocols::PackingParams packing = w.samples.packing;
     packing.seed = seed;
     NodeCoordinates at_seed;
     at_seed.seed = seed;
-    const std::size_t pack = b.add(StageKind::packing, "packing/" + s,
-                                   params::packing_to_json(packing), {}, at_seed, 0, beads);
+    const std::size_t pack = from_file
+                                 ? Campaign::npos
+                                 : b.add(StageKind::packing, "packing/" + s,
+                                         params::packing_to_json(packing), {}, at_seed, 0, beads);
 
     std::map<Real, std::size_t> prepared, moduli_at;
     std::vector<std::size_t> moduli_nodes;
@@ -119,15 +122,23 @@ Campaign expand(const Workflow& w) {
       NodeCoordinates at = at_seed;
       at.stress = sigma;
       const std::string where = s + "/" + stress_label(sigma);
-      params::Preparation prep{w.preparation.compaction, w.preparation.perturbation,
-                               w.preparation.relaxation};
-      prep.compaction.stress = prep.perturbation.stress = prep.relaxation.stress = sigma;
-      const std::size_t p =
-          b.add(StageKind::preparation, "preparation/" + where, params::preparation_to_json(prep),
-                {pack}, at, preparation_steps(prep, dt), beads);
+      std::size_t p;
+      if (from_file) {
+        // Keyed by the file's bytes, not its name; the path only says where to read them.
+        p = b.add(StageKind::sample_file, "sample-file/" + where,
+                  {{"sha256", w.samples.checkpoint_sha256}, {"stress", sigma}}, {}, at, 0, beads);
+        c.nodes[p].runtime = {{"path", w.samples.checkpoint}};
+      } else {
+        params::Preparation prep{w.preparation.compaction, w.preparation.perturbation,
+                                 w.preparation.relaxation};
+        prep.compaction.stress = prep.perturbation.stress = prep.relaxation.stress = sigma;
+        p = b.add(StageKind::preparation, "preparation/" + where, params::preparation_to_json(prep),
+                  {pack}, at, preparation_steps(prep, dt), beads);
+        c.nodes[p].runtime = {
+            {"checkpoint_simulated_time", w.preparation.checkpoint_simulated_time},
+            {"checkpoint_wall_time", w.preparation.checkpoint_wall_time}};
+      }
       prepared[sigma] = p;
-      c.nodes[p].runtime = {{"checkpoint_simulated_time", w.preparation.checkpoint_simulated_time},
-                            {"checkpoint_wall_time", w.preparation.checkpoint_wall_time}};
       if (w.cycles.enabled) {
         const std::int64_t cost = cycle_steps(w.cycles.params, packing, sigma);
         const Json cycle = params::cycle_to_json(w.cycles.params);

@@ -36,6 +36,7 @@ constexpr KindInfo kKinds[] = {
     {StageKind::layer_stats, "layer_stats", 2, false},
     {StageKind::mode_shapes, "mode_shapes", 1, false},
     {StageKind::resonance_modulus, "resonance_modulus", 1, false},
+    {StageKind::sample_file, "sample_file", 1, false},
 };
 
 const KindInfo& info(StageKind kind) {

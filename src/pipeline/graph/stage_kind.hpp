@@ -21,6 +21,7 @@ enum class StageKind {
   layer_stats,        ///< Z_c, SCR, v_local/v_drive at resonance
   mode_shapes,        ///< strain and displacement profiles at each resonance of a sweep
   resonance_modulus,  ///< rho c^2 from the first resonance against the cycles' modulus
+  sample_file,        ///< a prepared sample read from a checkpoint file (no packing)
 };
 
 /// Bumped whenever the meaning of the key's bytes changes (canonical form, fields hashed).

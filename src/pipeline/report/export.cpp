@@ -199,6 +199,7 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
     switch (n.kind) {
       case StageKind::packing:
         break;
+      case StageKind::sample_file:
       case StageKind::preparation: {
         const Artifact a = load_entry_artifact(store, n.key);
         // Every field of the sample record, under the record's own key (its unit included).

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "pipeline/exec/console_observer.hpp"
 #include "pipeline/graph/cost.hpp"
@@ -13,17 +14,11 @@
 namespace gs::pipeline {
 
 const char* to_string(NodeState s) {
-  switch (s) {
-    case NodeState::cached:
-      return "cached";
-    case NodeState::corrupt:
-      return "corrupt";
-    case NodeState::partial:
-      return "partial";
-    case NodeState::pending:
-      return "pending";
-  }
-  return "?";
+  static constexpr EnumName<NodeState> kNames[] = {{NodeState::cached, "cached"},
+                                                   {NodeState::corrupt, "corrupt"},
+                                                   {NodeState::partial, "partial"},
+                                                   {NodeState::pending, "pending"}};
+  return enum_name(kNames, s);
 }
 
 int CampaignStatus::count(NodeState s) const {

@@ -64,6 +64,28 @@ StageResult run_packing_stage(const NodeSpec& node, StageEnv& env, const std::st
   return {};
 }
 
+StageResult run_sample_file_stage(const NodeSpec& node, const std::string& staging) {
+  const std::string path = node.runtime.at("path").get<std::string>();
+  const std::string expected = node.params.at("sha256").get<std::string>();
+  if (const std::string found = sha256_file_hex(path); found != expected)
+    throw InputError(msg("samples.checkpoint \"", path,
+                         "\" changed after the workflow was read "
+                         "(SHA-256 ",
+                         found, ", expected ", expected, "); run again"));
+  nlohmann::json extra;
+  const dem::DemState state = io::read_checkpoint(path, &extra);
+  Artifact a;
+  a.summary = {{"stress", node.params.at("stress")},
+               {"sample", protocols::record_sample(state).to_json()},
+               {"stages", Json::array()},
+               {"file", path},
+               {"file_extra", extra}};
+  write_artifact_file(staging + "/" + kDataFile, a);
+  write_final_state(staging, state);
+  io::write_snapshot(staging + "/" + kSnapshotFile, state);
+  return {};
+}
+
 StageResult run_preparation_stage(const Campaign& c, const NodeSpec& node, StageEnv& env,
                                   const std::string& staging) {
   const params::Preparation p = params::preparation_from_json(node.params);

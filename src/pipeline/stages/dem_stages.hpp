@@ -7,6 +7,9 @@
 namespace gs::pipeline {
 
 StageResult run_packing_stage(const NodeSpec& node, StageEnv& env, const std::string& staging);
+/// A prepared sample from the checkpoint file at node.runtime["path"], refused when its bytes are
+/// no longer the ones the key was made from; its entry is that of a preparation.
+StageResult run_sample_file_stage(const NodeSpec& node, const std::string& staging);
 StageResult run_preparation_stage(const Campaign& c, const NodeSpec& node, StageEnv& env,
                                   const std::string& staging);
 StageResult run_cycle_stage(const Campaign& c, const NodeSpec& node, StageEnv& env,

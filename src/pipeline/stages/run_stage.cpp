@@ -10,6 +10,8 @@ StageResult run_stage(const Campaign& c, std::size_t index, StageEnv& env,
   switch (node.kind) {
     case StageKind::packing:
       return run_packing_stage(node, env, staging);
+    case StageKind::sample_file:
+      return run_sample_file_stage(node, staging);
     case StageKind::preparation:
       return run_preparation_stage(c, node, env, staging);
     case StageKind::compression:

@@ -104,6 +104,18 @@ void series_from_table(const io::ColumnTable& t, std::size_t first, std::size_t 
 
 }  // namespace
 
+std::vector<RecordColumn> ac_step_scalar_columns() {
+  std::vector<RecordColumn> out;
+  for (const ScalarField& f : kScalars) out.push_back({f.name, f.unit});
+  return out;
+}
+
+std::vector<RecordColumn> ac_step_series_columns() {
+  std::vector<RecordColumn> out;
+  for (const SeriesField& f : kSeries) out.push_back({f.name, f.unit});
+  return out;
+}
+
 void trim_record(AcStepRecord& r, SeriesStorage storage) {
   if (storage == SeriesStorage::full) return;
   const std::size_t keep =

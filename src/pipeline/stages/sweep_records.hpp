@@ -34,6 +34,16 @@ nlohmann::json sweep_cost(const std::vector<protocols::AcStepRecord>& executed_r
                           const std::vector<protocols::ExecutedStep>& executed, double dt,
                           std::size_t spectrum_steps);
 
+/// A column of the stored AC step record: its name and unit ("" when dimensionless).
+struct RecordColumn {
+  const char* name;
+  const char* unit;
+};
+/// The scalars of a step (a step file's summary; one row of a sweep's "steps" table, which adds
+/// first_row and rows) and its series (the "series" table, which adds slab_0 ... and step).
+std::vector<RecordColumn> ac_step_scalar_columns();
+std::vector<RecordColumn> ac_step_series_columns();
+
 /// One step's record back from a sweep artifact.
 protocols::AcStepRecord sweep_step(const Artifact& sweep, std::size_t step);
 std::size_t sweep_step_count(const Artifact& sweep);

@@ -8,8 +8,10 @@
 
 #include "core/error.hpp"
 #include "dem/integrate/time_step_rule.hpp"
+#include "io/hdf5/checkpoint.hpp"
 #include "io/material_json.hpp"
 #include "io/scene_json.hpp"
+#include "pipeline/hash/sha256.hpp"
 
 namespace gs::pipeline {
 
@@ -115,7 +117,46 @@ void parse_criterion(JsonReader& parent, protocols::EquilibriumCriterion& c) {
   r->finish();
 }
 
+/// The sample a checkpoint file holds, as `packing` describes a generated one: what the
+/// workflow's checks and cost estimates need to see.
+void describe_checkpoint_sample(JsonReader& r, SampleSpec& s) {
+  for (const char* key :
+       {"seeds", "count", "radius_small", "radius_large", "mass_fraction_small", "box"})
+    if (r.has(key))
+      r.fail(key, io::describe(r.raw(key)),
+             "no value: the sample file named by checkpoint fixes the beads and the box");
+  const std::string path = r.string("checkpoint", "");
+  if (!std::filesystem::is_regular_file(path))
+    r.fail("checkpoint", '"' + path + '"', "a readable checkpoint file (HDF5)");
+  const dem::DemState state = io::read_checkpoint(path);
+  if (state.particles.size() == 0) r.fail("checkpoint", '"' + path + '"', "a sample with beads");
+  protocols::PackingParams& p = s.packing;
+  const auto [small, large] =
+      std::minmax_element(state.particles.radius.begin(), state.particles.radius.end());
+  p.count = std::int64_t(state.particles.size());
+  p.radius_small = *small;
+  p.radius_large = *large;
+  p.lx = state.box.lx();
+  p.lz = state.box.lz();
+  p.height = state.walls[1].y - state.walls[0].y;
+  p.material = state.material;
+  p.settings = state.settings;
+  s.seeds = {0};
+  s.checkpoint = path;
+  s.checkpoint_sha256 = sha256_file_hex(path);
+  if (!r.has("stresses"))
+    r.fail("stresses", "nothing",
+           "the one confining stress the sample file was prepared at, e.g. [1e5] (Pa)");
+  s.stresses = positive_series(r, "stresses", {}, "stress (Pa)",
+                               ": a confining stress is compressive, sigma > 0");
+  if (s.stresses.size() != 1)
+    r.fail("stresses", msg(s.stresses.size(), " values"),
+           "one stress: a sample file holds one prepared sample");
+  r.finish();
+}
+
 void parse_samples(JsonReader& r, SampleSpec& s) {
+  if (r.has("checkpoint")) return describe_checkpoint_sample(r, s);
   protocols::PackingParams& p = s.packing;
   if (r.has("seeds")) {
     const Json& v = r.raw("seeds");
@@ -475,6 +516,11 @@ Workflow parse_workflow(const io::Json& document, const std::string& fallback_na
       throw InputError(msg("integration.dt: found ", dem::seconds_text(p.settings.dt),
                            ", expected ", dem::time_step_limit_text(rule)));
   }
+  if (!w.samples.checkpoint.empty())
+    for (const char* key : {"material", "integration", "preparation"})
+      if (root.has(key))
+        root.fail(key, io::describe(root.raw(key)),
+                  "no value: samples.checkpoint names a prepared sample, which fixes it");
   if (auto p = root.object("preparation")) parse_preparation(*p, w.preparation);
   if (auto c = root.object("cycles")) parse_cycles(*c, w.cycles);
   w.analysis.peaks.omega_max = 2.5e5;  // paper: resonances below 2.5e5 rad/s

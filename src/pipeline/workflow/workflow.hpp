@@ -25,6 +25,11 @@ struct SampleSpec {
   /// Bead counts, radii, box, material and integration settings; `seed` is set per node.
   protocols::PackingParams packing;
   std::vector<Real> stresses;  ///< confining stresses sigma [Pa], increasing
+  /// A prepared sample read from a checkpoint file in place of packing and preparation (empty:
+  /// none). `packing` then describes that sample (its beads, box, material and settings), and
+  /// the file's SHA-256 keys the node, so the same bytes under another name are the same sample.
+  std::string checkpoint;
+  std::string checkpoint_sha256;
 };
 
 struct PreparationSpec {

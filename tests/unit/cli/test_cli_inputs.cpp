@@ -140,9 +140,6 @@ TEST_F(CliInputs, OutputPathsAreCheckedBeforeTheWork) {
   expect_refused({"protocol", "prepare", "-o", "nodir/x.h5"}, {"--out", "nodir", "does not exist"});
   expect_refused({"protocol", "prepare", "-o", dir_ + "/a-directory"},
                  {"--out", "a-directory is a directory"});
-  expect_refused({"protocol", "prepare", "--records", "nodir/r.h5"}, {"--records", "nodir"});
-  const std::string s = sample();
-  expect_refused({"protocol", "sweep", s, "--records", "nodir/r.h5"}, {"--records", "nodir"});
   file("a-file", "x");
   expect_refused({"export", "--to", dir_ + "/a-file"}, {"--to", "a-file is a file"});
   expect_refused({"scene", scene("out.json", kTwoBeads,
@@ -156,7 +153,6 @@ TEST_F(CliInputs, ADirectoryGivenForAFileIsNamed) {
   expect_refused({"validate", d}, {d + " is a directory"});
   expect_refused({"run", d}, {d + " is a directory"});
   expect_refused({"protocol", "sweep", d}, {d + " is a directory"});
-  expect_refused({"protocol", "records", d}, {d + " is a directory"});
 }
 
 TEST_F(CliInputs, SceneFieldsAreChecked) {

@@ -19,6 +19,8 @@ grainsweep_add_test(NAME test_pipeline LABEL unit LIBS grainsweep_pipeline SOURC
   test_cache_ownership.cpp
   test_node_command.cpp
   test_slurm_coordinator.cpp
+  test_sweep_records.cpp
+  test_protocol_command.cpp
 )
 # The resume tests run the real binary as a child process.
 add_dependencies(test_pipeline grainsweep)

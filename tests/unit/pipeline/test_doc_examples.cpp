@@ -20,6 +20,7 @@
 #include "dem/material.hpp"
 #include "io/scene_json.hpp"
 #include "pipeline/graph/campaign.hpp"
+#include "pipeline/stages/sweep_records.hpp"
 #include "pipeline/workflow/parse_workflow.hpp"
 
 namespace gs::pipeline {
@@ -168,6 +169,34 @@ TEST(DocExamples, TheDocumentedMaterialAndIntegrationDefaultsAreTheCodes) {
     seen.insert(match[1]);
   }
   EXPECT_EQ(seen.size(), code.size()) << "a default row is missing or changed shape";
+}
+
+/// The (column, unit) rows of the table under `### <section>` in docs/records-format.md.
+std::vector<std::pair<std::string, std::string>> record_table(const std::string& section) {
+  std::vector<std::pair<std::string, std::string>> rows;
+  bool inside = false;
+  const std::regex row(R"(^\| `([a-z_0-9]+)` \| ([^|]*) \|)");
+  for (const std::string& line : document_lines("records-format.md")) {
+    if (line.rfind("### ", 0) == 0) inside = line == "### " + section;
+    std::smatch m;
+    if (inside && std::regex_search(line, m, row)) {
+      std::string unit = m[2].str();
+      while (!unit.empty() && unit.back() == ' ') unit.pop_back();
+      while (!unit.empty() && unit.front() == ' ') unit.erase(unit.begin());
+      rows.emplace_back(m[1].str(), unit);
+    }
+  }
+  return rows;
+}
+
+TEST(DocExamples, TheRecordTablesAreTheCodes) {
+  for (const auto& [section, columns] :
+       {std::pair{std::string("Scalars"), ac_step_scalar_columns()},
+        std::pair{std::string("Series"), ac_step_series_columns()}}) {
+    std::vector<std::pair<std::string, std::string>> code;
+    for (const RecordColumn& c : columns) code.emplace_back(c.name, c.unit);
+    EXPECT_EQ(record_table(section), code) << "docs/records-format.md, ### " << section;
+  }
 }
 
 TEST(DocExamples, EveryDocumentedFrequencyFormIsAccepted) {
