@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "io/atomic_write.hpp"
 #include "io/hdf5/checkpoint.hpp"
+#include "io/sample_file.hpp"
 #include "pipeline/stages/state_files.hpp"
 #include "pipeline/store/cache_store.hpp"
 #include "pipeline/workflow/workflow_source.hpp"
@@ -153,7 +154,7 @@ int prepare(const PrepareOptions& o) {
 Json sample_file_block(const std::string& sample, double stress) {
   if (!(stress > 0)) {
     Json extra;
-    (void)io::read_checkpoint(sample, &extra);
+    (void)io::read_sample_file(sample, &extra);
     if (!extra.is_object() || !extra.contains("stress") || !extra.at("stress").is_number())
       throw InputError(msg("--stress: ", sample,
                            " records no confining stress (it was not written by protocol "

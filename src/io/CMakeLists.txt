@@ -9,6 +9,7 @@ add_library(grainsweep_io STATIC
   lammps_data.cpp
   scene_writer.cpp
   atomic_write.cpp
+  sample_file.cpp
   hdf5/checkpoint.cpp
   hdf5/h5_handle.cpp
   hdf5/motion_law_h5.cpp

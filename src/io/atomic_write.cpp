@@ -71,6 +71,14 @@ void write_atomically(const std::vector<AtomicOutput>& outputs) {
   if (!outputs.empty()) sync_directory_of(outputs.front().path);
 }
 
+void commit_file(const std::string& temporary, const std::string& path) {
+  sync_to_disk(temporary);
+  if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    throw InputError(msg(path, ": cannot move the finished file ", temporary,
+                         " into place: ", std::strerror(errno)));
+  sync_directory_of(path);
+}
+
 void write_atomically(const std::string& path,
                       const std::function<void(const std::string& temporary)>& write) {
   write_atomically(std::vector<AtomicOutput>{{path, write}});

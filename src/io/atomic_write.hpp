@@ -31,6 +31,10 @@ void write_atomically(const std::string& path,
 /// Writes `text` to `path` atomically, as bytes (no newline translation).
 void write_text_atomically(const std::string& path, std::string_view text);
 
+/// Moves a finished file at `temporary` onto `path` the way write_atomically does: its data
+/// synced to disk first, then the rename, then the directory synced.
+void commit_file(const std::string& temporary, const std::string& path);
+
 /// The temporary name used for `path`.
 std::string temporary_path(const std::string& path);
 

@@ -5,12 +5,13 @@
 
 #include "core/error.hpp"
 #include "dem/walls/wall_motion.hpp"
+#include "io/atomic_write.hpp"
 
 namespace gs::io {
 
 CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), temporary_(path + ".tmp") {
-  out_.open(temporary_, std::ios::trunc);
+    : path_(path), temporary_(temporary_path(path)) {
+  out_.open(temporary_, std::ios::binary | std::ios::trunc);
   if (!out_) throw InputError(msg(temporary_, ": cannot open for writing"));
   out_.precision(std::numeric_limits<double>::max_digits10);
   for (std::size_t c = 0; c < columns.size(); ++c) out_ << (c ? "," : "") << columns[c];
@@ -25,12 +26,18 @@ CsvWriter::~CsvWriter() {
   std::rename(temporary_.c_str(), (path_ + ".partial").c_str());
 }
 
+void CsvWriter::cells(const std::vector<std::string>& row) {
+  for (std::size_t c = 0; c < row.size(); ++c) out_ << (c ? "," : "") << row[c];
+  out_ << '\n';
+}
+
 void CsvWriter::close() {
   if (closed_) return;
   closed_ = true;
   out_.close();
-  if (!out_ || std::rename(temporary_.c_str(), path_.c_str()) != 0)
+  if (!out_)
     throw InputError(msg(path_, ": could not finish writing (disk full or no permission?)"));
+  commit_file(temporary_, path_);
   // What an earlier run that stopped early left is superseded by this complete file.
   std::remove((path_ + ".partial").c_str());
 }

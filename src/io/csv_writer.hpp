@@ -1,7 +1,7 @@
 #pragma once
-// CSV output with a header row and SI units in the column names. The file is written under a
-// temporary name and renamed into place by close(), so a reader never sees a half-written file
-// under the final name.
+// The one CSV writer: a header row (SI units in the column names), then rows streamed to a
+// temporary file that close() syncs and renames into place (io/atomic_write.hpp), so a reader
+// never sees a half-written file under the final name.
 
 #include <fstream>
 #include <string>
@@ -19,12 +19,15 @@ class CsvWriter {
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
+  /// Numbers with 17 significant digits, so that they read back exactly.
   template <class... Values>
   void row(const Values&... values) {
     bool first = true;
     ((out_ << (first ? "" : ",") << values, first = false), ...);
     out_ << '\n';
   }
+  /// A row of cells already formatted (and quoted where they need it).
+  void cells(const std::vector<std::string>& row);
   void close();
 
  private:

@@ -1,10 +1,9 @@
 #include "pipeline/report/csv_table.hpp"
 
 #include <cmath>
-#include <fstream>
 
 #include "core/error.hpp"
-#include "io/atomic_write.hpp"
+#include "io/csv_writer.hpp"
 #include "pipeline/hash/canonical_json.hpp"
 
 namespace gs::pipeline {
@@ -29,16 +28,9 @@ std::string CsvTable::cell(const std::string& text) {
 }
 
 void CsvTable::write(const std::string& path) const {
-  io::write_atomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary);
-    auto line = [&](const std::vector<std::string>& cells) {
-      for (std::size_t k = 0; k < cells.size(); ++k) out << (k ? "," : "") << cells[k];
-      out << '\n';
-    };
-    line(header_);
-    for (const auto& r : rows_) line(r);
-    if (!out.flush()) throw InputError(msg("cannot write ", temporary));
-  });
+  io::CsvWriter out(path, header_);
+  for (const auto& r : rows_) out.cells(r);
+  out.close();
 }
 
 }  // namespace gs::pipeline

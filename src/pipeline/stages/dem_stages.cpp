@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 #include "io/hdf5/checkpoint.hpp"
 #include "io/hdf5/snapshot.hpp"
+#include "io/sample_file.hpp"
 #include "pipeline/graph/stage_params.hpp"
 #include "pipeline/hash/sha256.hpp"
 #include "pipeline/stages/state_files.hpp"
@@ -73,7 +74,7 @@ StageResult run_sample_file_stage(const NodeSpec& node, const std::string& stagi
                          "(SHA-256 ",
                          found, ", expected ", expected, "); run again"));
   nlohmann::json extra;
-  const dem::DemState state = io::read_checkpoint(path, &extra);
+  const dem::DemState state = io::read_sample_file(path, &extra);
   Artifact a;
   a.summary = {{"stress", node.params.at("stress")},
                {"sample", protocols::record_sample(state).to_json()},

@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/build_info.hpp"
 #include "core/error.hpp"
+#include "dem/simd/simd_level.hpp"
 #include "io/atomic_write.hpp"
 #include "io/hdf5/checkpoint.hpp"
 
@@ -19,11 +21,20 @@ Artifact load_entry_artifact(const CacheStore& store, const std::string& key) {
   return read_artifact_file(store.entry_dir(key) + "/" + kDataFile);
 }
 
+nlohmann::json kernel_identity() {
+  const BuildInfo& b = build_info();
+  return {{"instruction_set", dem::isa_name(dem::default_pair_kernel_isa())},
+          {"arch_flags", b.arch_flags},
+          {"build_type", b.build_type}};
+}
+
 void save_checkpoint(const CacheStore& store, const std::string& key, const dem::DemState& state,
                      const nlohmann::json& extra, const nlohmann::json& progress) {
   const std::string dir = store.partial_dir(key);
   fs::create_directories(dir);
-  io::write_checkpoint(dir + "/" + kCheckpointFile, state, extra);
+  nlohmann::json record = extra;
+  record["computed_with"] = kernel_identity();
+  io::write_checkpoint(dir + "/" + kCheckpointFile, state, record);
   io::write_text_atomically(dir + "/" + kProgressFile, progress.dump() + '\n');
 }
 
@@ -36,6 +47,10 @@ std::optional<Checkpoint> load_checkpoint(const CacheStore& store, const std::st
     c.state = io::read_checkpoint(path, &c.extra);
     if (!c.extra.is_object())
       throw InputError(msg(path, ": the checkpoint has no progress record"));
+    // A checkpoint without the record predates it and resumes as before.
+    if (c.extra.contains("computed_with") && c.extra.at("computed_with") != kernel_identity())
+      throw InputError(msg(path, " was written by ", c.extra.at("computed_with").dump(),
+                           ", this process is ", kernel_identity().dump()));
     return c;
   } catch (const InputError& e) {
     if (warn) warn(msg("checkpoint ", path, " is unusable (", e.what(), "); the node restarts"));

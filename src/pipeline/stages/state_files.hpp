@@ -30,14 +30,20 @@ struct Checkpoint {
 };
 
 /// Writes partial/<key>/checkpoint.h5 (atomically) and a small progress.json beside it that
-/// `status` reads without opening the state.
+/// `status` reads without opening the state. The checkpoint's record also holds which pair
+/// kernel and build wrote it (`computed_with`).
 void save_checkpoint(const CacheStore& store, const std::string& key, const dem::DemState& state,
                      const nlohmann::json& extra, const nlohmann::json& progress);
 
 /// The node's checkpoint, or nullopt when there is none. An unreadable or corrupt checkpoint is
-/// reported through `warn`, removed with the rest of the partial directory, and treated as none.
+/// reported through `warn`, removed with the rest of the partial directory, and treated as none;
+/// so is one written by another pair-kernel instruction set or build: the kernels may round
+/// differently, and a resume across them would give neither one's bits.
 std::optional<Checkpoint> load_checkpoint(const CacheStore& store, const std::string& key,
                                           const std::function<void(const std::string&)>& warn);
+
+/// What a checkpoint records of the process that wrote it: instruction set, target flags, build.
+nlohmann::json kernel_identity();
 
 /// progress.json of a partial node, or null.
 nlohmann::json read_progress(const CacheStore& store, const std::string& key);

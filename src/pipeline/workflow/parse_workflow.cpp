@@ -8,8 +8,8 @@
 
 #include "core/error.hpp"
 #include "dem/integrate/time_step_rule.hpp"
-#include "io/hdf5/checkpoint.hpp"
 #include "io/material_json.hpp"
+#include "io/sample_file.hpp"
 #include "io/scene_json.hpp"
 #include "pipeline/hash/sha256.hpp"
 
@@ -127,8 +127,8 @@ void describe_checkpoint_sample(JsonReader& r, SampleSpec& s) {
              "no value: the sample file named by checkpoint fixes the beads and the box");
   const std::string path = r.string("checkpoint", "");
   if (!std::filesystem::is_regular_file(path))
-    r.fail("checkpoint", '"' + path + '"', "a readable checkpoint file (HDF5)");
-  const dem::DemState state = io::read_checkpoint(path);
+    r.fail("checkpoint", '"' + path + '"', "a readable checkpoint (HDF5) or scene (.json) file");
+  const dem::DemState state = io::read_sample_file(path);
   if (state.particles.size() == 0) r.fail("checkpoint", '"' + path + '"', "a sample with beads");
   protocols::PackingParams& p = s.packing;
   const auto [small, large] =
