@@ -1,7 +1,10 @@
 #include "analysis/columns.hpp"
 
+#include <concepts>
 #include <limits>
 #include <string>
+
+#include "analysis/fields.hpp"
 
 namespace gs::analysis {
 namespace {
@@ -12,42 +15,57 @@ double value_or_nan(const std::optional<double>& v) {
   return v ? *v : kNaN;
 }
 
-/// Copies every column of `from` into `to` with a name prefix (one-row tables only).
-void append_prefixed(Table& to, const Table& from, const std::string& prefix) {
-  for (std::size_t c = 0; c < from.cols(); ++c)
-    to.add_column(prefix + from.names()[c], from.column(c));
+/// Writes a scalar result's fields (analysis/fields.hpp) as the columns of a one-row table.
+struct RowWriter {
+  Table& out;
+  std::string prefix;
+  void operator()(const char* key, double v) const { out.add_scalar(prefix + key, v); }
+  void operator()(const char* key, const std::optional<double>& v) const {
+    out.add_scalar(prefix + key, value_or_nan(v));
+  }
+  template <std::integral I>
+  void operator()(const char* key, I v) const {
+    out.add_scalar(prefix + key, static_cast<double>(v));
+  }
+  void operator()(const char* key, const Choice& c) const { out.add_scalar(prefix + key, c.code); }
+  void operator()(const char*, const Harmonics& h) const {
+    for (std::size_t k = 0; k < h.amplitudes.size(); ++k) {
+      out.add_scalar(prefix + "amplitude_" + std::to_string(k + 1), h.amplitudes[k]);
+      out.add_scalar(prefix + "phase_" + std::to_string(k + 1), h.phases[k]);
+    }
+  }
+  template <ScalarResult T>
+  void operator()(const char* key, const T& nested) const {
+    fields(nested, RowWriter{out, prefix + key + "_"});
+  }
+};
+
+template <ScalarResult T>
+Table row_of(const T& result) {
+  Table t;
+  fields(result, RowWriter{t, ""});
+  return t;
 }
 
 }  // namespace
 
 Table to_table(const SineFit& f) {
-  Table t;
-  t.add_scalar("omega", f.omega);
-  t.add_scalar("amplitude", f.amplitude);
-  t.add_scalar("phase", f.phase);
-  t.add_scalar("offset", f.offset);
-  t.add_scalar("amplitude_stderr", f.amplitude_stderr);
-  t.add_scalar("phase_stderr", f.phase_stderr);
-  t.add_scalar("residual_rms", f.residual_rms);
-  t.add_scalar("variance_explained", f.variance_explained);
-  t.add_scalar("samples", static_cast<double>(f.samples));
-  for (std::size_t k = 0; k < f.harmonic_amplitudes.size(); ++k) {
-    t.add_scalar("amplitude_" + std::to_string(k + 1), f.harmonic_amplitudes[k]);
-    t.add_scalar("phase_" + std::to_string(k + 1), f.harmonic_phases[k]);
-  }
-  return t;
+  return row_of(f);
 }
-
 Table to_table(const OscillationFit& f) {
-  Table t;
-  t.add_scalar("omega", f.omega);
-  t.add_scalar("mean", f.mean);
-  t.add_scalar("amplitude", f.amplitude);
-  t.add_scalar("phase", f.phase);
-  t.add_scalar("first_sample", static_cast<double>(f.first_sample));
-  t.add_scalar("samples_used", static_cast<double>(f.samples_used));
-  append_prefixed(t, to_table(f.fit), "fit_");
-  return t;
+  return row_of(f);
+}
+Table to_table(const CycleFit& f) {
+  return row_of(f);
+}
+Table to_table(const ElasticModuli& m) {
+  return row_of(m);
+}
+Table to_table(const PowerLawFit& f) {
+  return row_of(f);
+}
+Table to_table(const SoundSpeed& s) {
+  return row_of(s);
 }
 
 Table to_table(const ModeShape& m) {
@@ -160,59 +178,6 @@ Table collapse_summary_table(const HertzCollapse& h) {
   t.add_scalar("quality", value_or_nan(h.quality));
   t.add_scalar("overlap_points_scaled", static_cast<double>(h.overlap_points_scaled));
   t.add_scalar("overlap_points_unscaled", static_cast<double>(h.overlap_points_unscaled));
-  return t;
-}
-
-Table to_table(const CycleFit& f) {
-  Table t;
-  t.add_scalar("slope", f.slope);
-  t.add_scalar("intercept", f.intercept);
-  t.add_scalar("slope_stderr", f.slope_stderr);
-  t.add_scalar("r_squared", f.r_squared);
-  t.add_scalar("slope_strain_rising", value_or_nan(f.slope_strain_rising));
-  t.add_scalar("slope_strain_falling", value_or_nan(f.slope_strain_falling));
-  t.add_scalar("loop_area", f.loop_area);
-  t.add_scalar("hysteresis_ratio", f.hysteresis_ratio);
-  t.add_scalar("samples", static_cast<double>(f.samples));
-  return t;
-}
-
-Table to_table(const ElasticModuli& m) {
-  Table t;
-  t.add_scalar("relation", m.relation == CompressionRelation::PaperAsWritten ? 0.0 : 1.0);
-  t.add_scalar("shear_relation", m.shear_relation == ShearRelation::PaperAsWritten ? 0.0 : 1.0);
-  t.add_scalar("young", m.young);
-  t.add_scalar("poisson", m.poisson);
-  t.add_scalar("bulk", m.bulk);
-  t.add_scalar("shear_modulus", m.shear_modulus);
-  append_prefixed(t, to_table(m.compression), "compression_");
-  append_prefixed(t, to_table(m.shear), "shear_");
-  return t;
-}
-
-Table to_table(const PowerLawFit& f) {
-  Table t;
-  t.add_scalar("exponent", f.exponent);
-  t.add_scalar("prefactor", f.prefactor);
-  t.add_scalar("exponent_stderr", f.exponent_stderr);
-  t.add_scalar("confidence", f.confidence);
-  t.add_scalar("exponent_low", f.exponent_low);
-  t.add_scalar("exponent_high", f.exponent_high);
-  t.add_scalar("r_squared", f.r_squared);
-  t.add_scalar("samples", static_cast<double>(f.samples));
-  return t;
-}
-
-Table to_table(const SoundSpeed& s) {
-  Table t;
-  t.add_scalar("omega", s.omega);
-  t.add_scalar("height", s.height);
-  t.add_scalar("quarter_wavelengths", s.quarter_wavelengths);
-  t.add_scalar("wavelength", s.wavelength);
-  t.add_scalar("speed", s.speed);
-  t.add_scalar("density", s.density);
-  t.add_scalar("density_kind", s.density_kind == DensityKind::Grain ? 0.0 : 1.0);
-  t.add_scalar("modulus", s.modulus);
   return t;
 }
 

@@ -1,6 +1,9 @@
 #include "analysis/json.hpp"
 
 #include <cmath>
+#include <concepts>
+
+#include "analysis/fields.hpp"
 
 namespace gs::analysis {
 namespace {
@@ -24,33 +27,58 @@ json nums(const std::vector<double>& v) {
   return a;
 }
 
+/// Writes a scalar result's fields (analysis/fields.hpp) as one JSON object.
+struct JsonWriter {
+  json& out;
+  void operator()(const char* key, double v) const { out[key] = num(v); }
+  void operator()(const char* key, const std::optional<double>& v) const { out[key] = opt(v); }
+  template <std::integral I>
+  void operator()(const char* key, I v) const {
+    out[key] = v;
+  }
+  void operator()(const char* key, const Choice& c) const { out[key] = c.text; }
+  void operator()(const char*, const Harmonics& h) const {
+    out["harmonic_amplitudes"] = nums(h.amplitudes);
+    out["harmonic_phases"] = nums(h.phases);
+  }
+  template <ScalarResult T>
+  void operator()(const char* key, const T& nested) const {
+    out[key] = object_of(nested);
+  }
+  template <ScalarResult T>
+  static json object_of(const T& result) {
+    json j = json::object();
+    fields(result, JsonWriter{j});
+    return j;
+  }
+};
+
 }  // namespace
+
+void to_json(json& j, const SineFit& f) {
+  j = JsonWriter::object_of(f);
+}
+void to_json(json& j, const OscillationFit& f) {
+  j = JsonWriter::object_of(f);
+}
+void to_json(json& j, const CycleFit& f) {
+  j = JsonWriter::object_of(f);
+}
+void to_json(json& j, const ElasticModuli& m) {
+  j = JsonWriter::object_of(m);
+}
+void to_json(json& j, const PowerLawFit& f) {
+  j = JsonWriter::object_of(f);
+}
+void to_json(json& j, const SoundSpeed& s) {
+  j = JsonWriter::object_of(s);
+}
 
 void to_json(json& j, const Table& t) {
   j = json::array();
   for (std::size_t c = 0; c < t.cols(); ++c) {
     j.push_back({{"name", t.names()[c]}, {"values", nums(t.column(c))}});
   }
-}
-
-void to_json(json& j, const SineFit& f) {
-  j = {{"omega", num(f.omega)},
-       {"amplitude", num(f.amplitude)},
-       {"phase", num(f.phase)},
-       {"offset", num(f.offset)},
-       {"amplitude_stderr", num(f.amplitude_stderr)},
-       {"phase_stderr", num(f.phase_stderr)},
-       {"residual_rms", num(f.residual_rms)},
-       {"variance_explained", num(f.variance_explained)},
-       {"harmonic_amplitudes", nums(f.harmonic_amplitudes)},
-       {"harmonic_phases", nums(f.harmonic_phases)},
-       {"samples", f.samples}};
-}
-
-void to_json(json& j, const OscillationFit& f) {
-  j = {{"omega", num(f.omega)},         {"mean", num(f.mean)}, {"amplitude", num(f.amplitude)},
-       {"phase", num(f.phase)},         {"fit", f.fit},        {"first_sample", f.first_sample},
-       {"samples_used", f.samples_used}};
 }
 
 void to_json(json& j, const ModeShape& m) {
@@ -141,18 +169,6 @@ void to_json(json& j, const HertzCollapse& h) {
        {"master_count", nums(h.master_count)}};
 }
 
-void to_json(json& j, const CycleFit& f) {
-  j = {{"slope", num(f.slope)},
-       {"intercept", num(f.intercept)},
-       {"slope_stderr", num(f.slope_stderr)},
-       {"r_squared", num(f.r_squared)},
-       {"slope_strain_rising", opt(f.slope_strain_rising)},
-       {"slope_strain_falling", opt(f.slope_strain_falling)},
-       {"loop_area", num(f.loop_area)},
-       {"hysteresis_ratio", num(f.hysteresis_ratio)},
-       {"samples", f.samples}};
-}
-
 void to_json(json& j, CompressionRelation r) {
   j = r == CompressionRelation::PaperAsWritten ? "paper_as_written" : "uniaxial_strain";
 }
@@ -161,37 +177,8 @@ void to_json(json& j, ShearRelation r) {
   j = r == ShearRelation::PaperAsWritten ? "paper_as_written" : "engineering_strain";
 }
 
-void to_json(json& j, const ElasticModuli& m) {
-  j = {{"relation", m.relation},       {"shear_relation", m.shear_relation},
-       {"compression", m.compression}, {"shear", m.shear},
-       {"young", num(m.young)},        {"poisson", num(m.poisson)},
-       {"bulk", num(m.bulk)},          {"shear_modulus", num(m.shear_modulus)}};
-}
-
-void to_json(json& j, const PowerLawFit& f) {
-  j = {{"exponent", num(f.exponent)},
-       {"prefactor", num(f.prefactor)},
-       {"exponent_stderr", num(f.exponent_stderr)},
-       {"confidence", num(f.confidence)},
-       {"exponent_low", num(f.exponent_low)},
-       {"exponent_high", num(f.exponent_high)},
-       {"r_squared", num(f.r_squared)},
-       {"samples", f.samples}};
-}
-
 void to_json(json& j, DensityKind k) {
   j = std::string(to_string(k));
-}
-
-void to_json(json& j, const SoundSpeed& s) {
-  j = {{"omega", num(s.omega)},
-       {"height", num(s.height)},
-       {"quarter_wavelengths", s.quarter_wavelengths},
-       {"wavelength", num(s.wavelength)},
-       {"speed", num(s.speed)},
-       {"density", num(s.density)},
-       {"density_kind", s.density_kind},
-       {"modulus", num(s.modulus)}};
 }
 
 }  // namespace gs::analysis
