@@ -40,33 +40,20 @@ struct RowWriter {
   }
 };
 
+}  // namespace
+
 template <ScalarResult T>
-Table row_of(const T& result) {
+Table to_table(const T& result) {
   Table t;
   fields(result, RowWriter{t, ""});
   return t;
 }
-
-}  // namespace
-
-Table to_table(const SineFit& f) {
-  return row_of(f);
-}
-Table to_table(const OscillationFit& f) {
-  return row_of(f);
-}
-Table to_table(const CycleFit& f) {
-  return row_of(f);
-}
-Table to_table(const ElasticModuli& m) {
-  return row_of(m);
-}
-Table to_table(const PowerLawFit& f) {
-  return row_of(f);
-}
-Table to_table(const SoundSpeed& s) {
-  return row_of(s);
-}
+template Table to_table(const SineFit&);
+template Table to_table(const OscillationFit&);
+template Table to_table(const CycleFit&);
+template Table to_table(const ElasticModuli&);
+template Table to_table(const PowerLawFit&);
+template Table to_table(const SoundSpeed&);
 
 Table to_table(const ModeShape& m) {
   Table t;

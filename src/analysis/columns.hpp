@@ -3,6 +3,7 @@
 // library writes no HDF5 itself). Scalar results become one-row tables; enums and flags become
 // 0/1/2 codes documented per function; empty optionals become NaN.
 
+#include "analysis/fields.hpp"
 #include "analysis/hertz_scaling.hpp"
 #include "analysis/local_strain.hpp"
 #include "analysis/mode_tracking.hpp"
@@ -17,10 +18,14 @@
 
 namespace gs::analysis {
 
-/// One row; harmonic k ≥ 1 as columns amplitude_k, phase_k.
-Table to_table(const SineFit& f);
-/// One row: omega, mean, amplitude, phase, plus the SineFit columns prefixed fit_.
-Table to_table(const OscillationFit& f);
+/// One row of a scalar result (analysis/fields.hpp: sine and oscillation fits, cycle fits,
+/// moduli, power laws, sound speed): its fields in order, nested results' columns prefixed with
+/// their name and "_", an enumeration as its code (ElasticModuli::relation: 0 paper_as_written,
+/// 1 uniaxial_strain; SoundSpeed::density_kind: 0 grain, 1 packing), an empty optional as NaN, a
+/// SineFit's harmonics k >= 1 as columns amplitude_k, phase_k.
+template <ScalarResult T>
+Table to_table(const T& result);
+
 /// One row per slab: y, mean_height, amplitude, phase, signed_amplitude.
 Table to_table(const ModeShape& m);
 /// One row per frequency; optional columns only if present.
@@ -38,14 +43,5 @@ Table to_table(const SofteningOnset& s);
 Table to_table(const HertzCollapse& h);
 /// One row: spread_scaled, spread_unscaled, quality (NaN when empty), overlap point counts.
 Table collapse_summary_table(const HertzCollapse& h);
-/// One row of the CycleFit fields.
-Table to_table(const CycleFit& f);
-/// One row: relation (0 paper_as_written, 1 uniaxial_strain), young, poisson, bulk,
-/// shear_modulus, and both cycle fits prefixed compression_ and shear_.
-Table to_table(const ElasticModuli& m);
-/// One row of the PowerLawFit fields.
-Table to_table(const PowerLawFit& f);
-/// One row; density_kind 0 grain, 1 packing.
-Table to_table(const SoundSpeed& s);
 
 }  // namespace gs::analysis

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <concepts>
 
-#include "analysis/fields.hpp"
-
 namespace gs::analysis {
 namespace {
 
@@ -43,36 +41,24 @@ struct JsonWriter {
   }
   template <ScalarResult T>
   void operator()(const char* key, const T& nested) const {
-    out[key] = object_of(nested);
-  }
-  template <ScalarResult T>
-  static json object_of(const T& result) {
-    json j = json::object();
-    fields(result, JsonWriter{j});
-    return j;
+    json& inner = out[key] = json::object();
+    fields(nested, JsonWriter{inner});
   }
 };
 
 }  // namespace
 
-void to_json(json& j, const SineFit& f) {
-  j = JsonWriter::object_of(f);
+template <ScalarResult T>
+void to_json(json& j, const T& result) {
+  j = json::object();
+  fields(result, JsonWriter{j});
 }
-void to_json(json& j, const OscillationFit& f) {
-  j = JsonWriter::object_of(f);
-}
-void to_json(json& j, const CycleFit& f) {
-  j = JsonWriter::object_of(f);
-}
-void to_json(json& j, const ElasticModuli& m) {
-  j = JsonWriter::object_of(m);
-}
-void to_json(json& j, const PowerLawFit& f) {
-  j = JsonWriter::object_of(f);
-}
-void to_json(json& j, const SoundSpeed& s) {
-  j = JsonWriter::object_of(s);
-}
+template void to_json(json&, const SineFit&);
+template void to_json(json&, const OscillationFit&);
+template void to_json(json&, const CycleFit&);
+template void to_json(json&, const ElasticModuli&);
+template void to_json(json&, const PowerLawFit&);
+template void to_json(json&, const SoundSpeed&);
 
 void to_json(json& j, const Table& t) {
   j = json::array();

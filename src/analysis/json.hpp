@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/fields.hpp"
 #include "analysis/hertz_scaling.hpp"
 #include "analysis/local_strain.hpp"
 #include "analysis/mode_tracking.hpp"
@@ -19,9 +20,11 @@
 
 namespace gs::analysis {
 
+/// A scalar result (analysis/fields.hpp) as one object of its fields.
+template <ScalarResult T>
+void to_json(nlohmann::json& j, const T& result);
+
 void to_json(nlohmann::json& j, const Table& t);
-void to_json(nlohmann::json& j, const SineFit& f);
-void to_json(nlohmann::json& j, const OscillationFit& f);
 void to_json(nlohmann::json& j, const ModeShape& m);
 void to_json(nlohmann::json& j, const Spectrum& s);
 void to_json(nlohmann::json& j, const Peak& p);
@@ -32,12 +35,8 @@ void to_json(nlohmann::json& j, const ModeTracking& t);
 void to_json(nlohmann::json& j, const SofteningOnset& s);
 void to_json(nlohmann::json& j, const ResonanceCurve& c);
 void to_json(nlohmann::json& j, const HertzCollapse& h);
-void to_json(nlohmann::json& j, const CycleFit& f);
 void to_json(nlohmann::json& j, CompressionRelation r);
 void to_json(nlohmann::json& j, ShearRelation r);
-void to_json(nlohmann::json& j, const ElasticModuli& m);
-void to_json(nlohmann::json& j, const PowerLawFit& f);
 void to_json(nlohmann::json& j, DensityKind k);
-void to_json(nlohmann::json& j, const SoundSpeed& s);
 
 }  // namespace gs::analysis
