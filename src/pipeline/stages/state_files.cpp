@@ -23,7 +23,10 @@ Artifact load_entry_artifact(const CacheStore& store, const std::string& key) {
 
 nlohmann::json kernel_identity() {
   const BuildInfo& b = build_info();
-  return {{"instruction_set", dem::isa_name(dem::default_pair_kernel_isa())},
+  // The AVX2 and AVX-512 pair passes give the same bits (tests/unit/dem/test_pair_kernel.cpp);
+  // the scalar pass may round differently, and so may another build.
+  const dem::PairKernelIsa isa = dem::default_pair_kernel_isa();
+  return {{"pair_kernel", isa == dem::PairKernelIsa::scalar ? "scalar" : "lanes"},
           {"arch_flags", b.arch_flags},
           {"build_type", b.build_type}};
 }

@@ -37,12 +37,13 @@ void save_checkpoint(const CacheStore& store, const std::string& key, const dem:
 
 /// The node's checkpoint, or nullopt when there is none. An unreadable or corrupt checkpoint is
 /// reported through `warn`, removed with the rest of the partial directory, and treated as none;
-/// so is one written by another pair-kernel instruction set or build: the kernels may round
-/// differently, and a resume across them would give neither one's bits.
+/// so is one written with another pair pass (scalar against vector lanes) or build: they may
+/// round differently, and a resume across them would give neither one's bits.
 std::optional<Checkpoint> load_checkpoint(const CacheStore& store, const std::string& key,
                                           const std::function<void(const std::string&)>& warn);
 
-/// What a checkpoint records of the process that wrote it: instruction set, target flags, build.
+/// What a checkpoint records of the process that wrote it, as far as it can change bits: the
+/// pair pass (vector lanes, AVX2 or AVX-512 alike, or scalar), the target flags, the build type.
 nlohmann::json kernel_identity();
 
 /// progress.json of a partial node, or null.

@@ -34,7 +34,7 @@ TEST(CheckpointKernel, ACheckpointOfAnotherKernelIsRecomputedWithAWarning) {
   const CacheStore store(test::fresh_dir("checkpoint_kernel_other"));
   save_checkpoint(store, "k", one_bead(), {{"next_step", 3}}, {});
   nlohmann::json other = kernel_identity();
-  other["instruction_set"] = "another";
+  other["pair_kernel"] = "another";
   const std::string path = store.partial_dir("k") + "/" + kCheckpointFile;
   io::write_checkpoint(path, one_bead(), {{"next_step", 3}, {"computed_with", other}});
   std::string warning;
