@@ -124,7 +124,7 @@ class AcSampler final : public dem::RunObserver {
     const dem::DemState& s = live.state();
     r_.time.push_back(s.time);
     r_.layer_height.push_back(mean_y(live, tags_.top_section) - mean_y(live, tags_.bottom_section));
-    const dem::ContactCounts c = dem::count_contacts(live, &tags_.layer);
+    const dem::ContactCounts c = dem::count_pair_contacts(live, tags_.layer);
     r_.coordination.push_back(c.coordination());
     r_.slipping_ratio.push_back(c.slipping_ratio());
     Real ke_layer = 0, ke_total = 0;

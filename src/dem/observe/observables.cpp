@@ -110,6 +110,20 @@ ContactCounts count_contacts(const LiveState& live, const BeadMask* select) {
   return count_contacts_of(live.state(), select, [&](auto&& f) { live.for_each_pair(f); });
 }
 
+ContactCounts count_pair_contacts(const LiveState& live, const BeadMask& select) {
+  ContactCounts out;
+  for (const auto selected : select) out.beads += selected ? 1 : 0;
+  live.for_each_pair([&](Index i, Index j, ContactStatus status) {
+    if (status == ContactStatus::open) return;
+    const Index ends = Index(select[i] != 0) + Index(select[j] != 0);
+    if (ends == 0) return;
+    ++out.pair_contacts;
+    if (status == ContactStatus::slipping) ++out.pair_slipping;
+    out.contact_ends += ends;
+  });
+  return out;
+}
+
 Real packing_fraction(const DemState& s) {
   Real solid = 0;
   for (Real r : s.particles.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;

@@ -53,6 +53,10 @@ struct ContactCounts {
 ContactCounts count_contacts(const DemState& state, const BeadMask* select = nullptr);
 /// The same during a run, from an observer.
 ContactCounts count_contacts(const LiveState& live, const BeadMask* select = nullptr);
+/// Only the bead-bead counts of a selection (beads, pair_contacts, pair_slipping, contact_ends:
+/// what coordination() and slipping_ratio() read), without the per-bead tallies of rattlers and
+/// walls: the form a sampler calls many times per drive period.
+ContactCounts count_pair_contacts(const LiveState& live, const BeadMask& select);
 
 /// Solid volume of the beads over the volume between the walls [-].
 Real packing_fraction(const DemState& state);

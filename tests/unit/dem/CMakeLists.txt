@@ -8,4 +8,5 @@ grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_period_servo.cpp
   test_random_packing.cpp
   test_tile.cpp
+  test_observables.cpp
 )
