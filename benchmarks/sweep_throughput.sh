@@ -3,7 +3,8 @@
 # inside the run): rounds alternate the two, at 1 and 2 threads, so that a noisy machine affects
 # both alike. The sweep is `protocol sweep` of data/bench/packed_4100.json at the paper's 50
 # samples per period and N = 100, N' = 60, omega 1e5 ... 2e5 rad/s; its rate is beads x DEM steps / the sweep node's
-# wall time (stepping, sampling, step records and checkpoints included).
+# wall time (stepping, sampling, step records and checkpoints included). The bench runs 1e5
+# steps, a wall time of the order of the sweep's, so that both see the same clock behaviour.
 # Usage: benchmarks/sweep_throughput.sh [ROUNDS] [BUILD_DIR]
 set -euo pipefail
 rounds=${1:-3}
@@ -16,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 printf "round threads bench_p_steps_s sweep_p_steps_s ratio\n"
 for round in $(seq 1 "$rounds"); do
   for threads in 1 2; do
-    bench=$("$gs" bench run -j "$threads" --steps 10000 --scene "$scene" | sed -n 's/^particle_steps_per_s=//p')
+    bench=$("$gs" bench run -j "$threads" --steps 100000 --scene "$scene" | sed -n 's/^particle_steps_per_s=//p')
     cp "$scene" "$work/sample.json"
     "$gs" protocol sweep "$work/sample.json" --stress 7e5 --amplitude 2e-8 --from 1e5 --to 2e5 \
       --count 3 --periods 100 --averaging 60 --samples 50 -j "$threads" \
