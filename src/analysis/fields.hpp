@@ -73,11 +73,10 @@ void fields(const CycleFit& c, F&& f) {
 
 template <class F>
 void fields(const ElasticModuli& m, F&& f) {
-  const bool printed = m.relation == CompressionRelation::PaperAsWritten;
-  const bool printed_shear = m.shear_relation == ShearRelation::PaperAsWritten;
-  f("relation", Choice{printed ? "paper_as_written" : "uniaxial_strain", printed ? 0.0 : 1.0});
-  f("shear_relation",
-    Choice{printed_shear ? "paper_as_written" : "engineering_strain", printed_shear ? 0.0 : 1.0});
+  f("relation", Choice{std::string(to_string(m.relation)),
+                       m.relation == CompressionRelation::PaperAsWritten ? 0.0 : 1.0});
+  f("shear_relation", Choice{std::string(to_string(m.shear_relation)),
+                             m.shear_relation == ShearRelation::PaperAsWritten ? 0.0 : 1.0});
   f("young", m.young);
   f("poisson", m.poisson);
   f("bulk", m.bulk);

@@ -156,11 +156,11 @@ void to_json(json& j, const HertzCollapse& h) {
 }
 
 void to_json(json& j, CompressionRelation r) {
-  j = r == CompressionRelation::PaperAsWritten ? "paper_as_written" : "uniaxial_strain";
+  j = std::string(to_string(r));
 }
 
 void to_json(json& j, ShearRelation r) {
-  j = r == ShearRelation::PaperAsWritten ? "paper_as_written" : "engineering_strain";
+  j = std::string(to_string(r));
 }
 
 void to_json(json& j, DensityKind k) {

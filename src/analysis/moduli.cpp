@@ -11,6 +11,14 @@
 
 namespace gs::analysis {
 
+std::string_view to_string(CompressionRelation relation) {
+  return relation == CompressionRelation::PaperAsWritten ? "paper_as_written" : "uniaxial_strain";
+}
+
+std::string_view to_string(ShearRelation relation) {
+  return relation == ShearRelation::PaperAsWritten ? "paper_as_written" : "engineering_strain";
+}
+
 CycleFit fit_cycle(const StressStrainCycle& cycle) {
   detail::require_same_size(cycle.strain, "The cycle's strain array", cycle.stress,
                             "its stress array");

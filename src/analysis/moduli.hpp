@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <string_view>
 
 namespace gs::analysis {
 
@@ -61,6 +62,11 @@ enum class ShearRelation {
   /// physical value (its exponent against σ is unaffected).
   PaperAsWritten,
 };
+
+/// The relations' names, as workflows and results spell them: "paper_as_written",
+/// "uniaxial_strain", "engineering_strain".
+std::string_view to_string(CompressionRelation relation);
+std::string_view to_string(ShearRelation relation);
 
 struct ElasticModuli {
   CompressionRelation relation = CompressionRelation::PaperAsWritten;

@@ -146,12 +146,8 @@ Campaign expand(const Workflow& w) {
                                        {{"cycle", cycle}}, {p}, at, cost, beads);
         const std::size_t shear =
             b.add(StageKind::shear, "shear/" + where, {{"cycle", cycle}}, {p}, at, cost, beads);
-        const Json relation = an.moduli_relation == analysis::CompressionRelation::PaperAsWritten
-                                  ? "paper_as_written"
-                                  : "uniaxial_strain";
-        const Json shear_relation = an.shear_relation == analysis::ShearRelation::PaperAsWritten
-                                        ? "paper_as_written"
-                                        : "engineering_strain";
+        const Json relation = std::string(analysis::to_string(an.moduli_relation));
+        const Json shear_relation = std::string(analysis::to_string(an.shear_relation));
         moduli_nodes.push_back(b.add(StageKind::moduli, "moduli/" + where,
                                      {{"relation", relation}, {"shear_relation", shear_relation}},
                                      {comp, shear}, at));
