@@ -1,5 +1,6 @@
 #include "pipeline/graph/campaign.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -162,6 +163,7 @@ Campaign expand(const Workflow& w) {
     // first group at a stress gives it), for the collapse.
     std::map<Real, std::map<Real, std::size_t>> tracked_by_friction;
     for (const SweepSpec& sw : w.sweeps) {
+      if (std::find(sw.seeds.begin(), sw.seeds.end(), seed) == sw.seeds.end()) continue;
       for (Real mu : sw.friction) {
         std::map<Real, std::size_t>& tracked = tracked_by_friction[mu];
         for (Real sigma : sw.stresses) {

@@ -243,6 +243,33 @@ def amplitudes_text(rows):
     return "A_drive = " + ", ".join(fmt(a) for a in values) + " m"
 
 
+# Two-sided 95 % Student-t quantiles by degrees of freedom (beyond the table: the normal's 1.96
+# plus the first correction term, within 0.5 % of the exact quantile).
+T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
+
+
+def mean_interval(values):
+    """Mean, sample standard deviation and the 95 % Student-t interval of the mean."""
+    n = len(values)
+    mean = sum(values) / n
+    if n < 2:
+        return mean, float("nan"), float("nan"), float("nan")
+    sd = math.sqrt(sum((v - mean) ** 2 for v in values) / (n - 1))
+    t = T975.get(n - 1, 1.96 + 2.4 / (n - 1))
+    half = t * sd / math.sqrt(n)
+    return mean, sd, mean - half, mean + half
+
+
+def seed_statistics(xs, ys):
+    """(x, mean, standard deviation, count) of the ys at each distinct x, by increasing x."""
+    out = []
+    for x in sorted(set(xs)):
+        at = [y for xx, y in zip(xs, ys) if xx == x]
+        mean, sd, _, _ = mean_interval(at)
+        out.append((x, mean, sd if len(at) > 1 else 0.0, len(at)))
+    return out
+
+
 def select(rows, **equal):
     """Rows whose numeric columns equal the given values (seed compared as an integer)."""
     out = []
@@ -335,6 +362,9 @@ def fig2(ctx, plt, colors, cm):
     else:
         notes.append("no cycle curves: cycles.csv is empty (no compression or shear node)")
 
+    seeds = sorted({int(r["seed"]) for r in rows})
+    many_seeds = len(seeds) > 1
+
     def draw():
         has_cycles = any(s.name == "fig2_cycles.csv" for s in sidecars)
         fig, axes = plt.subplots(
@@ -350,32 +380,57 @@ def fig2(ctx, plt, colors, cm):
             xs = [num(r, "stress_Pa") for r in points.rows if finite(r, col)]
             ys = [num(r, col) for r in points.rows if finite(r, col)]
             label = "K" if col == "bulk_Pa" else "G" if col == "shear_modulus_Pa" else col
-            line = ax.plot(xs, ys, markers[i % len(markers)], label=label)[0]
-            for f in (
-                sidecars[1].rows
-                if len(sidecars) > 1 and sidecars[1].name.endswith("fits.csv")
-                else []
-            ):
-                if f["quantity"] + "_Pa" != col or not xs:
-                    continue
+            if many_seeds:
+                stats = seed_statistics(xs, ys)
+                line = ax.errorbar(
+                    [x for x, _, _, _ in stats],
+                    [m for _, m, _, _ in stats],
+                    yerr=[sd for _, _, sd, _ in stats],
+                    fmt=markers[i % len(markers)],
+                    capsize=2,
+                    label="%s: mean and standard deviation over %d seeds" % (label, len(seeds)),
+                )[0]
+                ax.plot(xs, ys, ".", color=line.get_color(), ms=2, alpha=0.5)
+            else:
+                line = ax.plot(xs, ys, markers[i % len(markers)], label=label)[0]
+            fits_of = [
+                f
+                for f in (
+                    sidecars[1].rows
+                    if len(sidecars) > 1 and sidecars[1].name.endswith("fits.csv")
+                    else []
+                )
+                if f["quantity"] + "_Pa" == col and xs
+            ]
+            for j, f in enumerate(fits_of):
                 a, c = num(f, "exponent"), num(f, "prefactor")
                 lo, hi = min(xs), max(xs)
                 grid = [lo * (hi / lo) ** (k / 40) for k in range(41)]
-                ax.plot(
-                    grid,
-                    [c * x**a for x in grid],
-                    "-",
-                    color=line.get_color(),
-                    lw=0.8,
-                    label="%s fit (seed %s): exponent %s [%s, %s] (%s%%)"
-                    % (
+                if many_seeds:
+                    mean, sd, low, high = mean_interval([num(g, "exponent") for g in fits_of])
+                    text = "%s fits, one per seed: exponent %s +- %s (95%% CI of the mean %s)" % (
+                        label,
+                        fmt(mean),
+                        fmt(sd, 2),
+                        "[%s, %s]" % (fmt(low), fmt(high)),
+                    )
+                else:
+                    text = "%s fit (seed %s): exponent %s [%s, %s] (%s%%)" % (
                         label,
                         f["seed"],
                         fmt(a),
                         fmt(num(f, "exponent_low")),
                         fmt(num(f, "exponent_high")),
                         fmt(100 * num(f, "confidence")),
-                    ),
+                    )
+                ax.plot(
+                    grid,
+                    [c * x**a for x in grid],
+                    "-",
+                    color=line.get_color(),
+                    lw=0.8,
+                    alpha=0.6 if many_seeds else 1.0,
+                    label=text if j == 0 else None,
                 )
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -409,6 +464,13 @@ def fig2(ctx, plt, colors, cm):
         "and their confidence intervals (power_laws.csv; the paper: K ~ sigma^0.379, G ~ sigma^0.233); "
         "the compression and shear cycles of the middle stress. Sample: %s." % ctx.sample_text()
     )
+    if many_seeds:
+        caption += (
+            " With %d seeds, each stress shows the seeds' mean and sample standard deviation "
+            "(small dots: the seeds), and the fits are one per seed; the legend gives their "
+            "exponents' mean, standard deviation and the Student-t 95%% interval of the mean."
+            % len(seeds)
+        )
     return Plot(sidecars, draw, caption, notes)
 
 
@@ -1023,13 +1085,39 @@ def comparison(ctx):
             a, lo, hi = num(r, "exponent"), num(r, "exponent_low"), num(r, "exponent_high")
             ours.append(
                 "%s [%s, %s] (seed %s, %s stresses)"
-                % (fmt(a), fmt(lo), fmt(hi), r["seed"], r.get("samples", "?"))
+                % (
+                    fmt(a),
+                    fmt(lo),
+                    fmt(hi),
+                    r["seed"],
+                    fmt(num(r, "samples")) if finite(r, "samples") else "?",
+                )
             )
             agree.append(
                 "paper inside our %s%% CI" % fmt(100 * num(r, "confidence"))
                 if lo <= paper <= hi
                 else "paper outside our CI (ours %+.0f%%)" % (100 * (a - paper) / paper)
             )
+        if len(mine) > 1:
+            mean, sd, lo, hi = mean_interval([num(r, "exponent") for r in mine])
+            inside = sum(a.startswith("paper inside") for a in agree)
+            ours = [
+                "%s +- %s over %d seeds (95%% CI of the mean [%s, %s]); per seed: %s"
+                % (fmt(mean), fmt(sd, 2), len(mine), fmt(lo), fmt(hi), ", ".join(ours))
+            ]
+            agree = [
+                "%s; paper inside %d of the %d seeds' own fit CIs"
+                % (
+                    (
+                        "paper inside the 95% CI of the seeds' mean"
+                        if lo <= paper <= hi
+                        else "paper outside the 95%% CI of the seeds' mean (mean %+.0f%%)"
+                        % (100 * (mean - paper) / paper)
+                    ),
+                    inside,
+                    len(mine),
+                )
+            ]
         add(name, fmt(paper), "; ".join(ours), "; ".join(agree))
 
     samples = ctx.rows("samples.csv")

@@ -309,6 +309,24 @@ SweepSpec parse_sweep(JsonReader& r, const SampleSpec& samples, const dem::Mater
         r.fail(msg("stresses[", k, "]"), msg(s.stresses[k]),
                "one of samples.stresses (a sweep runs on a prepared sample)");
   }
+  s.seeds = samples.seeds;
+  if (r.has("seeds")) {
+    const Json& v = r.raw("seeds");
+    if (!v.is_array() || v.empty())
+      r.fail("seeds", io::describe(v), "a non-empty array of seeds from samples.seeds");
+    s.seeds.clear();
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const bool known = v[k].is_number_integer() && v[k].get<std::int64_t>() >= 0 &&
+                         std::find(samples.seeds.begin(), samples.seeds.end(),
+                                   v[k].get<std::uint64_t>()) != samples.seeds.end();
+      if (!known)
+        r.fail(msg("seeds[", k, "]"), io::describe(v[k]),
+               "one of samples.seeds (a sweep runs on a prepared sample)");
+      if (std::find(s.seeds.begin(), s.seeds.end(), v[k].get<std::uint64_t>()) != s.seeds.end())
+        r.fail(msg("seeds[", k, "]"), io::describe(v[k]), "each seed once");
+      s.seeds.push_back(v[k].get<std::uint64_t>());
+    }
+  }
   if (!r.has("amplitudes")) r.fail("amplitudes", "nothing", "an array of drive amplitudes in m");
   s.amplitudes =
       positive_series(r, "amplitudes", {}, "drive amplitude (m)", ": an amplitude is a length");

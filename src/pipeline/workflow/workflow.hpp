@@ -55,7 +55,10 @@ enum class SeriesStorage {
 
 struct SweepSpec {
   std::string name;
-  std::vector<Real> stresses;    ///< subset of the sample stresses [Pa]
+  std::vector<Real> stresses;  ///< subset of the sample stresses [Pa]
+  /// Subset of the sample seeds the group sweeps (all by default): a campaign can measure K and G
+  /// on many packings and drive only some of them.
+  std::vector<std::uint64_t> seeds;
   std::vector<Real> amplitudes;  ///< A_drive [m], increasing
   std::vector<Real> omegas;      ///< frequency plan [rad/s], increasing
   std::vector<Real> friction;    ///< mu_s variants; each gives its own sweeps

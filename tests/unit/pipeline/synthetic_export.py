@@ -14,7 +14,8 @@ import math
 import os
 import sys
 
-SEED = 1
+SEED = 1  # the swept packing
+MODULI_SEEDS = [1, 2, 3]  # packings with K and G (the sweeps drive only SEED's)
 STRESSES = [50e3, 200e3, 700e3]
 SWEPT = {50e3: [0.22], 700e3: [0.22, 50.0, 1000.0]}  # stress -> frictions swept
 AMPLITUDES = [1e-8, 1e-7, 1e-6, 1e-5]
@@ -58,35 +59,41 @@ def main():
         for s in STRESSES
     ]
     write(out, "samples.csv", samples)
+    # Each seed's moduli differ by a few percent and their exponents by 0.005.
     moduli = [
         {
-            "seed": SEED,
+            "seed": seed,
             "stress_Pa": s,
             "note": "ok",
-            "bulk_Pa": 4e8 * (s / 7e5) ** 0.38,
-            "shear_modulus_Pa": 2e8 * (s / 7e5) ** 0.23,
+            "bulk_Pa": 4e8 * (1 + 0.02 * (seed - 2)) * (s / 7e5) ** (0.38 + 0.005 * (seed - 2)),
+            "shear_modulus_Pa": 2e8 * (1 - 0.02 * (seed - 2)) * (s / 7e5) ** 0.23,
             "shear_modulus_printed_Pa": 1e8 * (s / 7e5) ** 0.23,
         }
+        for seed in MODULI_SEEDS
         for s in STRESSES
     ]
     write(out, "moduli_vs_stress.csv", moduli)
     fits = []
-    for q, a, c in (("bulk", 0.38, 4e8 / 7e5**0.38), ("shear_modulus", 0.23, 2e8 / 7e5**0.23)):
-        fits.append(
-            {
-                "seed": SEED,
-                "quantity": q,
-                "note": "ok",
-                "exponent": a,
-                "prefactor": c,
-                "exponent_stderr": 0.01,
-                "confidence": 0.95,
-                "exponent_low": a - 0.03,
-                "exponent_high": a + 0.03,
-                "r_squared": 0.99,
-                "samples": 3.0,
-            }
-        )
+    for seed in MODULI_SEEDS:
+        for q, a, c in (
+            ("bulk", 0.38 + 0.005 * (seed - 2), 4e8 * (1 + 0.02 * (seed - 2)) / 7e5**0.38),
+            ("shear_modulus", 0.23, 2e8 * (1 - 0.02 * (seed - 2)) / 7e5**0.23),
+        ):
+            fits.append(
+                {
+                    "seed": seed,
+                    "quantity": q,
+                    "note": "ok",
+                    "exponent": a,
+                    "prefactor": c,
+                    "exponent_stderr": 0.01,
+                    "confidence": 0.95,
+                    "exponent_low": a - 0.03,
+                    "exponent_high": a + 0.03,
+                    "r_squared": 0.99,
+                    "samples": 3.0,
+                }
+            )
     write(out, "power_laws.csv", fits)
     cycles = []
     for s in STRESSES:
@@ -282,7 +289,7 @@ def main():
             "name": "synthetic",
             "description": "closed-form numbers for the report test",
             "samples": {
-                "seeds": [SEED],
+                "seeds": MODULI_SEEDS,
                 "beads": 4100,
                 "box_m": {"lx": 1e-2, "lz": 1e-2, "height": 2.5e-2},
                 "stresses_Pa": STRESSES,

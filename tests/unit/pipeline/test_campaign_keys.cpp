@@ -132,6 +132,33 @@ TEST(CampaignKeys, FrictionVariantsShareThePreparation) {
   EXPECT_NE(c.nodes[a].key, c.nodes[b].key);
 }
 
+TEST(CampaignKeys, ASweepGroupsSeedsChooseThePackingsItDrives) {
+  json doc = test::tiny_workflow();
+  doc["samples"]["seeds"] = {3, 4};
+  const auto both = keys_by_label(doc);
+  doc["sweeps"][0]["seeds"] = {3};
+  const auto one = keys_by_label(doc);
+  int sweeps = 0, preparations = 0;
+  for (const auto& [label, key] : one) {
+    sweeps += label.rfind("sweep/", 0) == 0;
+    preparations += label.rfind("preparation/", 0) == 0;
+    EXPECT_EQ(label.find("/s4/") != std::string::npos && label.rfind("sweep/", 0) == 0, false);
+    EXPECT_EQ(both.at(label), key) << label;  // the filter changes no key
+  }
+  EXPECT_EQ(sweeps, 4);
+  EXPECT_EQ(preparations, 4);
+  EXPECT_TRUE(one.count("moduli-vs-stress/s4"));
+
+  doc["sweeps"][0]["seeds"] = {5};
+  try {
+    parse_workflow(doc);
+    FAIL() << "a seed outside samples.seeds was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("sweeps[0].seeds[0]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("one of samples.seeds"), std::string::npos) << e.what();
+  }
+}
+
 TEST(CampaignKeys, CostEstimateIsTheSumOfWholePeriods) {
   const Campaign c = expand(parse_workflow(test::tiny_workflow()));
   const NodeSpec& s = c.nodes[c.find("sweep/main/s3/100kPa/A=2e-07/mu=0.22")];

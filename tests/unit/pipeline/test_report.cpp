@@ -183,6 +183,16 @@ TEST(Report, SyntheticExportWithEveryColumnDrawsEveryFigure) {
   const std::string md = test::read_file(out + "/report.md");
   EXPECT_NE(md.find("largest <SCR> at mu_s = 0.22 over that at mu_s = 1000"), std::string::npos)
       << md;
+  // Three packings with moduli: each stress shows their mean and spread, and the exponents are
+  // compared through the seeds' mean (0.375, 0.38, 0.385: mean 0.38, sd 0.005, t(2) = 4.303).
+  EXPECT_NE(md.find("With 3 seeds, each stress shows the seeds' mean"), std::string::npos) << md;
+  EXPECT_NE(md.find("| K exponent | 0.379 | 0.38 +- 0.005 over 3 seeds (95% CI of the mean "
+                    "[0.368, 0.392]); per seed: 0.375 [0.345, 0.405] (seed 1, 3 stresses)"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("paper inside the 95% CI of the seeds' mean; paper inside 3 of the 3"),
+            std::string::npos)
+      << md;
   // A sound-speed table: rho c^2 is set beside M = K + 4G/3 of the same sample.
   EXPECT_NE(md.find("700 kPa: "), std::string::npos) << md;
   EXPECT_NE(md.find("against M = "), std::string::npos) << md;
