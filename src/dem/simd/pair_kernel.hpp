@@ -1,13 +1,17 @@
 #pragma once
-// The bead-bead pair pass over the thin contact list, in three implementations that compute the
-// same contact law:
+// The bead-bead pair pass over the thin contact list, written once (pair_kernel_lanes.hpp) over
+// a lane set of the instruction set the CPU has:
 //
-//  * pair_range_scalar: one candidate at a time through evaluate_contact (contact_model.hpp);
-//    the reference, and the fallback where AVX2 is not available.
+//  * pair_range_scalar: one candidate at a time (lanes_scalar.hpp), where AVX2 is not available
+//    or GRAINSWEEP_SIMD=scalar asks for it;
 //  * pair_range_avx2: four candidates per step in AVX2 registers (CandidateLanes is the
 //    structure-of-arrays layout it streams), bead records (PairBead) loaded and transposed;
-//  * pair_range_avx512 (pair_kernel_avx512.hpp): the same code eight candidates wide, used
-//    where the CPU has AVX-512 (see simd_level.hpp); bitwise the same results as AVX2.
+//  * pair_range_avx512 (pair_kernel_avx512.hpp): eight candidates wide, where the CPU has
+//    AVX-512 (see simd_level.hpp).
+//
+// All three give the same bits (tests/unit/dem/test_pair_kernel.cpp). A wall contact goes through
+// evaluate_contact (dem/contact/contact_model.hpp), the law composed from the term kernels on
+// Eigen vectors; the same test checks that this pass agrees with it to rounding.
 //
 // Per candidate t of pair (i, j) both evaluate, with d = x_i - x_j + image offset,
 //   touching iff not (|d|^2 >= (r_i + r_j)^2);  otherwise every result is +0, xi = 0, open.
@@ -26,9 +30,7 @@
 //     T_r = (mu_r F_el R* / |w|) w,  T_r <- T_r - (T_r . n) n,  T_i -= T_r,  T_j += T_r
 //   force on i: F_n n + F_t (j receives the negative).
 // The results go to per-candidate arrays; the stepper sums them per bead in a fixed order, so
-// neither the lane nor the thread that computed a candidate can change a bit of the state. Both
-// implementations use the same operations in the same order; they may still differ by rounding
-// where the compiler contracts a product and a sum into an FMA differently (C++ permits it).
+// neither the lane nor the thread that computed a candidate can change a bit of the state.
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +40,7 @@
 #include "dem/contact/contact_model.hpp"
 #include "dem/material.hpp"
 #include "dem/simd/lanes_avx2.hpp"
+#include "dem/simd/lanes_scalar.hpp"
 #include "dem/simd/pair_kernel_args.hpp"
 #include "dem/simd/pair_kernel_avx512.hpp"
 #include "dem/simd/pair_kernel_lanes.hpp"
@@ -91,54 +94,10 @@ inline PairKernelArgs pair_kernel_args(const ContactConstants& c, Real dt, Real 
 /// the padded size); returns true on an overlap fault.
 using PairPass = bool (*)(const PairKernelArgs&, std::size_t, std::size_t);
 
-/// Candidates [begin, end) one at a time. Returns true if a touching overlap exceeds
-/// overlap_limit times the smaller radius.
+/// Candidates [begin, end) one at a time (pair_kernel_lanes.hpp over lanes_scalar.hpp).
 template <class Model>
 bool pair_range_scalar(const PairKernelArgs& a, std::size_t begin, std::size_t end) {
-  ContactConstants c;
-  c.shear_to_normal = a.shear_to_normal;
-  c.tangential_damping_ratio = a.tangential_damping_ratio;
-  c.friction = a.friction;
-  c.rolling_friction = a.rolling_friction;
-  bool fault = false;
-  for (std::size_t t = begin; t < end; ++t) {
-    const Index i = a.i[t], j = a.j[t];
-    const PairBead &b_i = a.beads[i], &b_j = a.beads[j];
-    const Vec3 x_i(b_i.position), x_j(b_j.position);
-    const Vec3 d = x_i - x_j + Vec3(a.offset_x[t], 0.0, a.offset_z[t]);
-    const Real dist_sq = d.squaredNorm();
-    const Real radius_sum = a.radius_sum[t];
-    SideResult &is = a.i_side[t], &js = a.j_side[a.j_slot[t]];
-    if (dist_sq >= radius_sum * radius_sum) {
-      if constexpr (Model::has_friction) a.xi_x[t] = a.xi_y[t] = a.xi_z[t] = 0;
-      a.status[t] = std::uint8_t(ContactStatus::open);
-      for (int k = 0; k < 3; ++k) is.force[k] = is.torque[k] = js.force[k] = js.torque[k] = 0;
-      continue;
-    }
-    const Real dist = std::sqrt(dist_sq);
-    const Real overlap = radius_sum - dist;
-    const Vec3 normal = d * (1.0 / dist);
-    const Real r_i = b_i.radius, r_j = b_j.radius;
-    const ContactCoefficients cc{radius_sum, a.normal[t], a.damping[t], a.rolling_lever[t]};
-    Vec3 xi(a.xi_x[t], a.xi_y[t], a.xi_z[t]);
-    const ContactResult r = evaluate_contact<Model>(
-        c, cc, a.dt, normal, overlap, Vec3(b_i.velocity) - Vec3(b_j.velocity),
-        Vec3(b_i.angular_velocity), Vec3(b_j.angular_velocity), r_i - 0.5 * overlap,
-        r_j - 0.5 * overlap, cc.rolling_lever, xi);
-    if constexpr (Model::has_friction) {
-      a.xi_x[t] = xi.x();
-      a.xi_y[t] = xi.y();
-      a.xi_z[t] = xi.z();
-    }
-    a.status[t] = std::uint8_t(r.status);
-    for (int k = 0; k < 3; ++k) {
-      is.force[k] = js.force[k] = r.force[k];
-      is.torque[k] = r.torque_i[k];
-      js.torque[k] = -r.torque_j[k];
-    }
-    if (overlap > a.overlap_limit * std::min(r_i, r_j)) fault = true;
-  }
-  return fault;
+  return pair_lanes<ScalarLanes, Model>(a, begin, end);
 }
 
 #ifdef __AVX2__

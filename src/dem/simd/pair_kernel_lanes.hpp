@@ -1,9 +1,9 @@
 #pragma once
-// The vectorised pair pass, written once over a lane set L (lanes_avx2.hpp: 4 lanes,
-// lanes_avx512.hpp: 8): L::width candidates per step, their bead records loaded and transposed.
-// Every lane does the same IEEE operations in the same order whatever the width, so both
-// widths give the same bits for a candidate (tests/unit/dem/test_pair_kernel.cpp checks it);
-// what the contact law is, is in pair_kernel.hpp.
+// The pair pass, written once over a lane set L (lanes_avx2.hpp: 4 lanes, lanes_avx512.hpp: 8,
+// lanes_scalar.hpp: 1): L::width candidates per step, their bead records loaded and transposed.
+// Every lane does the same IEEE operations in the same order whatever the width, so all widths
+// give the same bits for a candidate (tests/unit/dem/test_pair_kernel.cpp checks it); what the
+// contact law is, is in pair_kernel.hpp.
 
 #include <cstddef>
 #include <cstdint>

@@ -5,7 +5,6 @@
 
 #include "core/build_info.hpp"
 #include "core/error.hpp"
-#include "dem/simd/simd_level.hpp"
 #include "io/atomic_write.hpp"
 #include "io/hdf5/checkpoint.hpp"
 
@@ -23,12 +22,10 @@ Artifact load_entry_artifact(const CacheStore& store, const std::string& key) {
 
 nlohmann::json kernel_identity() {
   const BuildInfo& b = build_info();
-  // The AVX2 and AVX-512 pair passes give the same bits (tests/unit/dem/test_pair_kernel.cpp);
-  // the scalar pass may round differently, and so may another build.
-  const dem::PairKernelIsa isa = dem::default_pair_kernel_isa();
-  return {{"pair_kernel", isa == dem::PairKernelIsa::scalar ? "scalar" : "lanes"},
-          {"arch_flags", b.arch_flags},
-          {"build_type", b.build_type}};
+  // Every pair pass is one source over lane sets of width 1, 4 and 8, and they give the same
+  // bits (tests/unit/dem/test_pair_kernel.cpp): the instruction set the CPU has does not enter.
+  // Another build may contract products and sums differently.
+  return {{"pair_kernel", "lanes"}, {"arch_flags", b.arch_flags}, {"build_type", b.build_type}};
 }
 
 void save_checkpoint(const CacheStore& store, const std::string& key, const dem::DemState& state,

@@ -199,18 +199,16 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
 }
 
 #ifdef __AVX2__
-// Every output of the AVX-512 pass equals the AVX2 pass's bit for bit (compared as bytes), on
-// a scene large enough to mix all-open, mixed and all-touching lane groups of both widths.
-TYPED_TEST(PairKernel, Avx512GivesTheBitsOfAvx2) {
-  using Model = TypeParam;
-  if (!isa_available(PairKernelIsa::avx512)) GTEST_SKIP() << "no AVX-512 on this CPU or build";
+// Every output of `wide` equals that of the AVX2 pass bit for bit (compared as bytes), on a
+// scene large enough to mix all-open, mixed and all-touching lane groups of every width.
+template <class Model>
+void expect_bits_of_avx2(PairPass wide_pass) {
   const ContactConstants c = make_contact_constants(Material{});
   const Scene scene = make_scene(c, 2001, 29);
   const std::vector<PairBead> beads = pack(scene);
   CandidateLanes wide = scene.lanes, narrow = scene.lanes;
   // Zero limit: every touching candidate is a fault, so both must report one.
-  EXPECT_TRUE(pair_range_avx512<Model>(pair_kernel_args(c, 1e-7, 0.0, beads.data(), wide), 0,
-                                       wide.padded_size()));
+  EXPECT_TRUE(wide_pass(pair_kernel_args(c, 1e-7, 0.0, beads.data(), wide), 0, wide.padded_size()));
   EXPECT_TRUE(pair_range_avx2<Model>(pair_kernel_args(c, 1e-7, 0.0, beads.data(), narrow), 0,
                                      narrow.padded_size()));
   auto same = [](const std::vector<Real>& a, const std::vector<Real>& b) {
@@ -227,6 +225,17 @@ TYPED_TEST(PairKernel, Avx512GivesTheBitsOfAvx2) {
       EXPECT_EQ(std::memcmp(a.torque, b.torque, sizeof a.torque), 0) << t;
     }
   }
+}
+
+TYPED_TEST(PairKernel, Avx512GivesTheBitsOfAvx2) {
+  if (!isa_available(PairKernelIsa::avx512)) GTEST_SKIP() << "no AVX-512 on this CPU or build";
+  expect_bits_of_avx2<TypeParam>(&pair_range_avx512<TypeParam>);
+}
+
+// The scalar pass is the same source at width 1: a cache filled without AVX2 holds the bits of
+// one filled with it (in one build: another compiler or flags may contract differently).
+TYPED_TEST(PairKernel, ScalarGivesTheBitsOfAvx2) {
+  expect_bits_of_avx2<TypeParam>(&pair_range_scalar<TypeParam>);
 }
 #endif
 
