@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The sweep's stepping speed against `bench run` on the same packing and binary (issue: sampling
 # inside the run): rounds alternate the two, at 1 and 2 threads, so that a noisy machine affects
-# both alike. The sweep is `protocol sweep` of data/bench/packed_4100.json at the paper's 50
+# both alike. The sweep is `protocol sweep` of data/bench/packed_4100.json (its beads sorted by
+# cell as the scene enters, as bench run sorts them) at the paper's 50
 # samples per period and N = 100, N' = 60, omega 1e5 ... 2e5 rad/s; its rate is beads x DEM steps / the sweep node's
 # wall time (stepping, sampling, step records and checkpoints included). The bench runs 1e5
 # steps, a wall time of the order of the sweep's, so that both see the same clock behaviour.

@@ -5,9 +5,12 @@
 
 namespace gs::io {
 
+bool is_scene_file(const std::string& path) {
+  return path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+
 dem::DemState read_sample_file(const std::string& path, nlohmann::json* extra) {
-  const bool scene = path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-  if (!scene) return read_checkpoint(path, extra);
+  if (!is_scene_file(path)) return read_checkpoint(path, extra);
   if (extra) *extra = nullptr;
   return load_scene(path).state;
 }

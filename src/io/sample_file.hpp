@@ -10,6 +10,9 @@
 
 namespace gs::io {
 
+/// Whether `path` names a scene (".json") rather than a checkpoint.
+bool is_scene_file(const std::string& path);
+
 /// `extra` (if given) gets a checkpoint's protocol-level record, or null for a scene.
 dem::DemState read_sample_file(const std::string& path, nlohmann::json* extra = nullptr);
 

@@ -20,7 +20,9 @@ struct KindInfo {
 // (ARCHITECTURE.md, "Scenes in and out"): every trajectory differs from its first step. Sweep at
 // version 4: besides, the bottom wall holds the drive-period mean stress (PeriodServoLaw) and
 // every step records its confinement. Peaks at version 3: every peak carries the 1σ of its
-// height.
+// height. Sample file at version 2: a scene's beads are sorted by cell as they enter (a
+// checkpoint's are not), so that a sweep of a scene runs at the speed of a prepared sample; the
+// bead order changes the order of the force sums, and so the bits.
 constexpr KindInfo kKinds[] = {
     {StageKind::packing, "packing", 3, true},
     {StageKind::preparation, "preparation", 3, true},
@@ -36,7 +38,7 @@ constexpr KindInfo kKinds[] = {
     {StageKind::layer_stats, "layer_stats", 2, false},
     {StageKind::mode_shapes, "mode_shapes", 1, false},
     {StageKind::resonance_modulus, "resonance_modulus", 1, false},
-    {StageKind::sample_file, "sample_file", 1, false},
+    {StageKind::sample_file, "sample_file", 2, false},
 };
 
 const KindInfo& info(StageKind kind) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "dem/neighbor/spatial_order.hpp"
 #include "io/hdf5/checkpoint.hpp"
 #include "io/hdf5/snapshot.hpp"
 #include "io/sample_file.hpp"
@@ -74,7 +75,13 @@ StageResult run_sample_file_stage(const NodeSpec& node, const std::string& stagi
                          "(SHA-256 ",
                          found, ", expected ", expected, "); run again"));
   nlohmann::json extra;
-  const dem::DemState state = io::read_sample_file(path, &extra);
+  dem::DemState state = io::read_sample_file(path, &extra);
+  // A scene from outside holds its producer's bead order (a LIGGGHTS data file's is the order of
+  // insertion), in which the pair pass's partners are scattered over memory: measured on
+  // data/bench/packed_4100.json, 2.85e7 bead-steps/s at 1 thread and 2.52e7 at 2 (the threads'
+  // bead ranges interleave in space), against 3.12e7 and 4.86e7 in cell order. A checkpoint is
+  // kept as it is: its beads are in the order its packing sorted them into.
+  if (io::is_scene_file(path)) dem::sort_beads_by_cell(state);
   Artifact a;
   a.summary = {{"stress", node.params.at("stress")},
                {"sample", protocols::record_sample(state).to_json()},
