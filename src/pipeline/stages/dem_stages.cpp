@@ -299,8 +299,9 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
   };
   std::optional<dem::Stepper> stepper;  // one stepper per upward chain of steps
   if (result.resumed) stepper.emplace(state, env.threads);
-  std::optional<Real> start_time;  // simulated time where this run of the stage began
-  if (result.resumed) start_time = state.time;
+  // Simulated time this run of the stage has driven: summed per step, since a refinement pass
+  // restarts from an earlier step's state (whose clock is behind the last step's).
+  Real driven = 0;
   // The plan is walked once per step: `next` is what the steps executed so far ask for.
   for (std::optional<protocols::PlannedStep> next = plan.next(executed); next;) {
     const protocols::PlannedStep planned = *next;
@@ -312,24 +313,26 @@ StageResult run_sweep_stage(const Campaign& c, const NodeSpec& node, StageEnv& e
                   : entry_state();
       stepper.emplace(state, env.threads);
     }
-    if (!start_time) start_time = state.time;
     protocols::AcStepParams p = sw.step;
     p.omega = planned.omega;
     const std::int64_t steps_before = state.step;
+    const Real time_before = state.time;
     const double weight = p.periods / p.omega;
     auto wall0 = Clock::now();
     ContextBridge bridge(env, [&](const protocols::StageProgress& pr) {
       if (env.progress) {
         const double secs = seconds_since(wall0);
-        env.progress(
-            {std::min(1.0, (done_weight + pr.fraction * weight) / total_weight),
-             state.time - *start_time, secs > 0 ? double(state.step - steps_before) / secs : 0,
-             planned.level == 0 ? msg("omega ", k + 1, "/", plan.grid_size())
-                                : msg("refining ", planned.level, ": omega ", planned.omega)});
+        env.progress({std::min(1.0, (done_weight + pr.fraction * weight) / total_weight),
+                      driven + (state.time - time_before),
+                      secs > 0 ? double(state.step - steps_before) / secs : 0,
+                      planned.level == 0
+                          ? msg("omega ", k + 1, "/", plan.grid_size())
+                          : msg("refining ", planned.level, ": omega ", planned.omega)});
       }
     });
     protocols::AcStepRecord r = protocols::run_ac_step(*stepper, p, bridge.context);
     result.steps += state.step - steps_before;
+    driven += state.time - time_before;
     if (bridge.stop.load()) {
       // The step is incomplete: it is recomputed from the last finished one after a restart.
       if (boundary && last_checkpoint < k) checkpoint(*boundary, k);
