@@ -133,10 +133,14 @@ TEST(WorkflowValidation, TimeStepFarAboveTheRuleIsRefusedAndAboveItWarned) {
 }
 
 TEST(WorkflowValidation, ShippedWorkflowsAreValid) {
-  for (const char* name : {"demo.json", "paper.json"}) {
-    const std::string file = std::string(GS_SOURCE_DIR) + "/workflows/" + name;
-    EXPECT_NO_THROW(load_workflow(file)) << file;
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::recursive_directory_iterator(std::string(GS_SOURCE_DIR) + "/workflows")) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_NO_THROW(load_workflow(entry.path().string())) << entry.path();
+    ++files;
   }
+  EXPECT_GE(files, 9);  // demo, paper, paper-fast, paper-reduced, accuracy*, front/*, ...
   EXPECT_NO_THROW(parse_workflow(test::tiny_workflow()));
 }
 
