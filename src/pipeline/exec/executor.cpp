@@ -76,10 +76,9 @@ class Run {
     const auto t0 = Clock::now();
     // A DEM node's stepper runs its passes in a task_arena of its own (dem::Stepper) that the
     // thread running the node enters; its other slots are filled by workers. The graph's own
-    // thread waits in this arena and never migrates, so counting it among the `threads` would
-    // leave a node running on a worker without a helper, its passes run one after the other on
-    // one thread (measured: a 2-thread sweep at the 1-thread speed). One more than `threads`
-    // lets `threads` workers step while that thread waits.
+    // thread waits in this arena and does not join another, so counting it among the `threads`
+    // could leave a node that a worker runs without a helper. One more than `threads` lets
+    // `threads` workers step while that thread waits.
     tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
                                 std::size_t(report.threads) + 1);
     tbb::task_arena arena(report.threads);

@@ -261,12 +261,13 @@ def mean_interval(values):
 
 
 def seed_statistics(xs, ys):
-    """(x, mean, standard deviation, count) of the ys at each distinct x, by increasing x."""
+    """(x, mean, standard deviation) of the ys at each distinct x, by increasing x; the deviation
+    of a single value is 0."""
     out = []
     for x in sorted(set(xs)):
         at = [y for xx, y in zip(xs, ys) if xx == x]
         mean, sd, _, _ = mean_interval(at)
-        out.append((x, mean, sd if len(at) > 1 else 0.0, len(at)))
+        out.append((x, mean, sd if len(at) > 1 else 0.0))
     return out
 
 
@@ -383,9 +384,9 @@ def fig2(ctx, plt, colors, cm):
             if many_seeds:
                 stats = seed_statistics(xs, ys)
                 line = ax.errorbar(
-                    [x for x, _, _, _ in stats],
-                    [m for _, m, _, _ in stats],
-                    yerr=[sd for _, _, sd, _ in stats],
+                    [x for x, _, _ in stats],
+                    [m for _, m, _ in stats],
+                    yerr=[sd for _, _, sd in stats],
                     fmt=markers[i % len(markers)],
                     capsize=2,
                     label="%s: mean and standard deviation over %d seeds" % (label, len(seeds)),
@@ -402,18 +403,20 @@ def fig2(ctx, plt, colors, cm):
                 )
                 if f["quantity"] + "_Pa" == col and xs
             ]
+            if many_seeds and fits_of:
+                mean, sd, low, high = mean_interval([num(g, "exponent") for g in fits_of])
+                seeds_text = "%s fits, one per seed: exponent %s +- %s (95%% CI of the mean %s)" % (
+                    label,
+                    fmt(mean),
+                    fmt(sd, 2),
+                    "[%s, %s]" % (fmt(low), fmt(high)),
+                )
             for j, f in enumerate(fits_of):
                 a, c = num(f, "exponent"), num(f, "prefactor")
                 lo, hi = min(xs), max(xs)
                 grid = [lo * (hi / lo) ** (k / 40) for k in range(41)]
                 if many_seeds:
-                    mean, sd, low, high = mean_interval([num(g, "exponent") for g in fits_of])
-                    text = "%s fits, one per seed: exponent %s +- %s (95%% CI of the mean %s)" % (
-                        label,
-                        fmt(mean),
-                        fmt(sd, 2),
-                        "[%s, %s]" % (fmt(low), fmt(high)),
-                    )
+                    text = seeds_text
                 else:
                     text = "%s fit (seed %s): exponent %s [%s, %s] (%s%%)" % (
                         label,
@@ -1100,7 +1103,7 @@ def comparison(ctx):
             )
         if len(mine) > 1:
             mean, sd, lo, hi = mean_interval([num(r, "exponent") for r in mine])
-            inside = sum(a.startswith("paper inside") for a in agree)
+            inside = sum(num(r, "exponent_low") <= paper <= num(r, "exponent_high") for r in mine)
             ours = [
                 "%s +- %s over %d seeds (95%% CI of the mean [%s, %s]); per seed: %s"
                 % (fmt(mean), fmt(sd, 2), len(mine), fmt(lo), fmt(hi), ", ".join(ours))

@@ -155,23 +155,34 @@ void describe_checkpoint_sample(JsonReader& r, SampleSpec& s) {
   r.finish();
 }
 
+/// The list at "seeds": distinct non-negative integers, each one of `allowed` when given (a sweep
+/// group's seeds must name prepared packings).
+std::vector<std::uint64_t> seed_list(JsonReader& r, const std::vector<std::uint64_t>* allowed) {
+  const Json& v = r.raw("seeds");
+  if (!v.is_array() || v.empty())
+    r.fail(
+        "seeds", io::describe(v),
+        allowed ? "a non-empty array of seeds from samples.seeds" : "a non-empty array of seeds");
+  std::vector<std::uint64_t> out;
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const bool integer = v[k].is_number_integer() && v[k].get<std::int64_t>() >= 0;
+    if (!integer || (allowed && std::find(allowed->begin(), allowed->end(),
+                                          v[k].get<std::uint64_t>()) == allowed->end()))
+      r.fail(msg("seeds[", k, "]"), io::describe(v[k]),
+             allowed ? "one of samples.seeds (a sweep runs on a prepared sample)"
+                     : "a non-negative integer");
+    const auto seed = v[k].get<std::uint64_t>();
+    if (std::find(out.begin(), out.end(), seed) != out.end())
+      r.fail(msg("seeds[", k, "]"), io::describe(v[k]), "each seed once");
+    out.push_back(seed);
+  }
+  return out;
+}
+
 void parse_samples(JsonReader& r, SampleSpec& s) {
   if (r.has("checkpoint")) return describe_checkpoint_sample(r, s);
   protocols::PackingParams& p = s.packing;
-  if (r.has("seeds")) {
-    const Json& v = r.raw("seeds");
-    if (!v.is_array() || v.empty()) r.fail("seeds", io::describe(v), "a non-empty array of seeds");
-    std::set<std::uint64_t> seen;
-    s.seeds.clear();
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      if (!v[k].is_number_integer() || v[k].get<std::int64_t>() < 0)
-        r.fail(msg("seeds[", k, "]"), io::describe(v[k]), "a non-negative integer");
-      const auto seed = v[k].get<std::uint64_t>();
-      if (!seen.insert(seed).second)
-        r.fail(msg("seeds[", k, "]"), io::describe(v[k]), "each seed once");
-      s.seeds.push_back(seed);
-    }
-  }
+  if (r.has("seeds")) s.seeds = seed_list(r, nullptr);
   p.count = r.integer("count", p.count, 1, 10000000);
   const std::string radius_reason = " (a radius is a length: it must be positive)";
   for (const char* key : {"radius_small", "radius_large"}) {
@@ -309,24 +320,7 @@ SweepSpec parse_sweep(JsonReader& r, const SampleSpec& samples, const dem::Mater
         r.fail(msg("stresses[", k, "]"), msg(s.stresses[k]),
                "one of samples.stresses (a sweep runs on a prepared sample)");
   }
-  s.seeds = samples.seeds;
-  if (r.has("seeds")) {
-    const Json& v = r.raw("seeds");
-    if (!v.is_array() || v.empty())
-      r.fail("seeds", io::describe(v), "a non-empty array of seeds from samples.seeds");
-    s.seeds.clear();
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      const bool known = v[k].is_number_integer() && v[k].get<std::int64_t>() >= 0 &&
-                         std::find(samples.seeds.begin(), samples.seeds.end(),
-                                   v[k].get<std::uint64_t>()) != samples.seeds.end();
-      if (!known)
-        r.fail(msg("seeds[", k, "]"), io::describe(v[k]),
-               "one of samples.seeds (a sweep runs on a prepared sample)");
-      if (std::find(s.seeds.begin(), s.seeds.end(), v[k].get<std::uint64_t>()) != s.seeds.end())
-        r.fail(msg("seeds[", k, "]"), io::describe(v[k]), "each seed once");
-      s.seeds.push_back(v[k].get<std::uint64_t>());
-    }
-  }
+  s.seeds = r.has("seeds") ? seed_list(r, &samples.seeds) : samples.seeds;
   if (!r.has("amplitudes")) r.fail("amplitudes", "nothing", "an array of drive amplitudes in m");
   s.amplitudes =
       positive_series(r, "amplitudes", {}, "drive amplitude (m)", ": an amplitude is a length");
