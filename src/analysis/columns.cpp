@@ -40,6 +40,22 @@ struct RowWriter {
   }
 };
 
+/// Writes a series result's columns (analysis/fields.hpp) as table columns.
+struct ColumnWriter {
+  Table& out;
+  void operator()(const char* key, const std::vector<double>& v) const { out.add_column(key, v); }
+  void operator()(const char* key, const IfAny& v) const {
+    if (!v.values.empty()) out.add_column(key, v.values);
+  }
+};
+
+template <class T>
+Table column_table(const T& result) {
+  Table t;
+  columns(result, ColumnWriter{t});
+  return t;
+}
+
 }  // namespace
 
 template <ScalarResult T>
@@ -54,64 +70,26 @@ template Table to_table(const CycleFit&);
 template Table to_table(const ElasticModuli&);
 template Table to_table(const PowerLawFit&);
 template Table to_table(const SoundSpeed&);
+template Table to_table(const Peak&);
 
 Table to_table(const ModeShape& m) {
-  Table t;
-  t.add_column("y", m.y);
-  t.add_column("mean_height", m.mean_height);
-  t.add_column("amplitude", m.amplitude);
-  t.add_column("phase", m.phase);
-  t.add_column("signed_amplitude", m.signed_amplitude);
-  return t;
+  return column_table(m);
 }
 
 Table to_table(const Spectrum& s) {
-  Table t;
-  t.add_column("omega", s.omega);
-  t.add_column("local_strain", s.local_strain);
-  t.add_column("phase", s.phase);
-  t.add_column("drive_strain", s.drive_strain);
-  t.add_column("transfer", s.transfer);
-  if (!s.coordination.empty()) t.add_column("coordination", s.coordination);
-  if (!s.slipping_ratio.empty()) t.add_column("slipping_ratio", s.slipping_ratio);
-  if (!s.kinetic_energy.empty()) t.add_column("kinetic_energy", s.kinetic_energy);
-  return t;
+  return column_table(s);
 }
 
 Table to_table(const PeakSearch& s) {
-  std::vector<double> omega, height, unc, hunc, prom, gi, gw, gh, width, q, refined, clipped, fp,
-      rms;
+  // One row per peak, the columns of a peak's one-row table (its fields' order).
+  const Table blank = to_table(Peak{});
+  std::vector<std::vector<double>> values(blank.cols());
   for (const Peak& p : s.peaks) {
-    omega.push_back(p.omega);
-    height.push_back(p.height);
-    unc.push_back(p.omega_uncertainty);
-    hunc.push_back(p.height_uncertainty);
-    prom.push_back(p.prominence);
-    gi.push_back(static_cast<double>(p.grid_index));
-    gw.push_back(p.grid_omega);
-    gh.push_back(p.grid_height);
-    width.push_back(value_or_nan(p.half_power_width));
-    q.push_back(value_or_nan(p.q_factor));
-    refined.push_back(p.refined ? 1.0 : 0.0);
-    clipped.push_back(p.window_clipped ? 1.0 : 0.0);
-    fp.push_back(static_cast<double>(p.fit_points));
-    rms.push_back(p.fit_residual_rms);
+    const Table row = to_table(p);
+    for (std::size_t c = 0; c < row.cols(); ++c) values[c].push_back(row.column(c).front());
   }
   Table t;
-  t.add_column("omega", omega);
-  t.add_column("height", height);
-  t.add_column("omega_uncertainty", unc);
-  t.add_column("height_uncertainty", hunc);
-  t.add_column("prominence", prom);
-  t.add_column("grid_index", gi);
-  t.add_column("grid_omega", gw);
-  t.add_column("grid_height", gh);
-  t.add_column("half_power_width", width);
-  t.add_column("q_factor", q);
-  t.add_column("refined", refined);
-  t.add_column("window_clipped", clipped);
-  t.add_column("fit_points", fp);
-  t.add_column("fit_residual_rms", rms);
+  for (std::size_t c = 0; c < blank.cols(); ++c) t.add_column(blank.names()[c], values[c]);
   return t;
 }
 
@@ -151,11 +129,7 @@ Table to_table(const SofteningOnset& s) {
 }
 
 Table to_table(const HertzCollapse& h) {
-  Table t;
-  t.add_column("master_strain", h.master_strain);
-  t.add_column("master_omega", h.master_omega);
-  t.add_column("master_count", h.master_count);
-  return t;
+  return column_table(h);
 }
 
 Table collapse_summary_table(const HertzCollapse& h) {

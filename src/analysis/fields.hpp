@@ -12,11 +12,15 @@
 #include <string>
 #include <vector>
 
+#include "analysis/hertz_scaling.hpp"
 #include "analysis/local_strain.hpp"
 #include "analysis/moduli.hpp"
+#include "analysis/peaks.hpp"
 #include "analysis/power_law.hpp"
 #include "analysis/sine_fit.hpp"
 #include "analysis/sound_speed.hpp"
+#include "analysis/spectrum.hpp"
+#include "core/field_list.hpp"
 
 namespace gs::analysis {
 
@@ -35,41 +39,14 @@ struct Harmonics {
 
 template <class F>
 void fields(const SineFit& s, F&& f) {
-  f("omega", s.omega);
-  f("amplitude", s.amplitude);
-  f("phase", s.phase);
-  f("offset", s.offset);
-  f("amplitude_stderr", s.amplitude_stderr);
-  f("phase_stderr", s.phase_stderr);
-  f("residual_rms", s.residual_rms);
-  f("variance_explained", s.variance_explained);
-  f("samples", s.samples);
+  GS_FIELDS(f, s, omega, amplitude, phase, offset, amplitude_stderr, phase_stderr, residual_rms,
+            variance_explained, samples)
   f("harmonics", Harmonics{s.harmonic_amplitudes, s.harmonic_phases});
 }
 
-template <class F>
-void fields(const OscillationFit& o, F&& f) {
-  f("omega", o.omega);
-  f("mean", o.mean);
-  f("amplitude", o.amplitude);
-  f("phase", o.phase);
-  f("first_sample", o.first_sample);
-  f("samples_used", o.samples_used);
-  f("fit", o.fit);
-}
-
-template <class F>
-void fields(const CycleFit& c, F&& f) {
-  f("slope", c.slope);
-  f("intercept", c.intercept);
-  f("slope_stderr", c.slope_stderr);
-  f("r_squared", c.r_squared);
-  f("slope_strain_rising", c.slope_strain_rising);
-  f("slope_strain_falling", c.slope_strain_falling);
-  f("loop_area", c.loop_area);
-  f("hysteresis_ratio", c.hysteresis_ratio);
-  f("samples", c.samples);
-}
+GS_DESCRIBE(const OscillationFit, omega, mean, amplitude, phase, first_sample, samples_used, fit)
+GS_DESCRIBE(const CycleFit, slope, intercept, slope_stderr, r_squared, slope_strain_rising,
+            slope_strain_falling, loop_area, hysteresis_ratio, samples)
 
 template <class F>
 void fields(const ElasticModuli& m, F&& f) {
@@ -77,42 +54,52 @@ void fields(const ElasticModuli& m, F&& f) {
                        m.relation == CompressionRelation::PaperAsWritten ? 0.0 : 1.0});
   f("shear_relation", Choice{std::string(to_string(m.shear_relation)),
                              m.shear_relation == ShearRelation::PaperAsWritten ? 0.0 : 1.0});
-  f("young", m.young);
-  f("poisson", m.poisson);
-  f("bulk", m.bulk);
-  f("shear_modulus", m.shear_modulus);
-  f("compression", m.compression);
-  f("shear", m.shear);
+  GS_FIELDS(f, m, young, poisson, bulk, shear_modulus, compression, shear)
 }
 
-template <class F>
-void fields(const PowerLawFit& p, F&& f) {
-  f("exponent", p.exponent);
-  f("prefactor", p.prefactor);
-  f("exponent_stderr", p.exponent_stderr);
-  f("confidence", p.confidence);
-  f("exponent_low", p.exponent_low);
-  f("exponent_high", p.exponent_high);
-  f("r_squared", p.r_squared);
-  f("samples", p.samples);
-}
+GS_DESCRIBE(const PowerLawFit, exponent, prefactor, exponent_stderr, confidence, exponent_low,
+            exponent_high, r_squared, samples)
 
 template <class F>
 void fields(const SoundSpeed& s, F&& f) {
-  f("omega", s.omega);
-  f("height", s.height);
-  f("quarter_wavelengths", s.quarter_wavelengths);
-  f("wavelength", s.wavelength);
-  f("speed", s.speed);
-  f("density", s.density);
+  GS_FIELDS(f, s, omega, height, quarter_wavelengths, wavelength, speed, density)
   f("density_kind", Choice{std::string(to_string(s.density_kind)),
                            s.density_kind == DensityKind::Grain ? 0.0 : 1.0});
   f("modulus", s.modulus);
 }
 
+GS_DESCRIBE(const Peak, omega, height, omega_uncertainty, height_uncertainty, prominence,
+            grid_index, grid_omega, grid_height, half_power_width, q_factor, refined,
+            window_clipped, fit_points, fit_residual_rms)
+
 template <class T>
 concept ScalarResult = requires(const T& x) {
   fields(x, [](const char*, const auto&) {});
 };
+
+// The series results' columns, each listed once for their JSON arrays and table columns alike:
+// `columns(result, f)` calls f(name, values) per column in table order.
+
+/// A column written only when it holds values (the optional per-point observables).
+struct IfAny {
+  const std::vector<double>& values;
+};
+
+template <class F>
+void columns(const ModeShape& m, F&& f) {
+  GS_FIELDS(f, m, y, mean_height, amplitude, phase, signed_amplitude)
+}
+
+template <class F>
+void columns(const Spectrum& s, F&& f) {
+  GS_FIELDS(f, s, omega, local_strain, phase, drive_strain, transfer)
+  auto if_any = [&f](const char* name, const std::vector<double>& v) { f(name, IfAny{v}); };
+  GS_FIELDS(if_any, s, coordination, slipping_ratio, kinetic_energy)
+}
+
+template <class F>
+void columns(const HertzCollapse& h, F&& f) {
+  GS_FIELDS(f, h, master_strain, master_omega, master_count)
+}
 
 }  // namespace gs::analysis

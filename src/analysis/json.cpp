@@ -46,6 +46,15 @@ struct JsonWriter {
   }
 };
 
+/// Writes a series result's columns (analysis/fields.hpp) as JSON arrays.
+struct ColumnWriter {
+  json& out;
+  void operator()(const char* key, const std::vector<double>& v) const { out[key] = nums(v); }
+  void operator()(const char* key, const IfAny& v) const {
+    if (!v.values.empty()) out[key] = nums(v.values);
+  }
+};
+
 }  // namespace
 
 template <ScalarResult T>
@@ -59,6 +68,7 @@ template void to_json(json&, const CycleFit&);
 template void to_json(json&, const ElasticModuli&);
 template void to_json(json&, const PowerLawFit&);
 template void to_json(json&, const SoundSpeed&);
+template void to_json(json&, const Peak&);
 
 void to_json(json& j, const Table& t) {
   j = json::array();
@@ -68,40 +78,13 @@ void to_json(json& j, const Table& t) {
 }
 
 void to_json(json& j, const ModeShape& m) {
-  j = {{"omega", num(m.omega)},
-       {"y", nums(m.y)},
-       {"mean_height", nums(m.mean_height)},
-       {"amplitude", nums(m.amplitude)},
-       {"phase", nums(m.phase)},
-       {"signed_amplitude", nums(m.signed_amplitude)}};
+  j = {{"omega", num(m.omega)}};
+  columns(m, ColumnWriter{j});
 }
 
 void to_json(json& j, const Spectrum& s) {
-  j = {{"omega", nums(s.omega)},
-       {"local_strain", nums(s.local_strain)},
-       {"phase", nums(s.phase)},
-       {"drive_strain", nums(s.drive_strain)},
-       {"transfer", nums(s.transfer)}};
-  if (!s.coordination.empty()) j["coordination"] = nums(s.coordination);
-  if (!s.slipping_ratio.empty()) j["slipping_ratio"] = nums(s.slipping_ratio);
-  if (!s.kinetic_energy.empty()) j["kinetic_energy"] = nums(s.kinetic_energy);
-}
-
-void to_json(json& j, const Peak& p) {
-  j = {{"omega", num(p.omega)},
-       {"height", num(p.height)},
-       {"omega_uncertainty", num(p.omega_uncertainty)},
-       {"height_uncertainty", num(p.height_uncertainty)},
-       {"prominence", num(p.prominence)},
-       {"grid_index", p.grid_index},
-       {"grid_omega", num(p.grid_omega)},
-       {"grid_height", num(p.grid_height)},
-       {"half_power_width", opt(p.half_power_width)},
-       {"q_factor", opt(p.q_factor)},
-       {"refined", p.refined},
-       {"window_clipped", p.window_clipped},
-       {"fit_points", p.fit_points},
-       {"fit_residual_rms", num(p.fit_residual_rms)}};
+  j = json::object();
+  columns(s, ColumnWriter{j});
 }
 
 void to_json(json& j, const PeakSearch& s) {
@@ -149,10 +132,8 @@ void to_json(json& j, const HertzCollapse& h) {
        {"overlap_points_unscaled", h.overlap_points_unscaled},
        {"quality", opt(h.quality)},
        {"note", h.note.empty() ? json(nullptr) : json(h.note)},
-       {"scaled", h.scaled},
-       {"master_strain", nums(h.master_strain)},
-       {"master_omega", nums(h.master_omega)},
-       {"master_count", nums(h.master_count)}};
+       {"scaled", h.scaled}};
+  columns(h, ColumnWriter{j});
 }
 
 void to_json(json& j, CompressionRelation r) {

@@ -27,7 +27,6 @@ void to_json(nlohmann::json& j, const T& result);
 void to_json(nlohmann::json& j, const Table& t);
 void to_json(nlohmann::json& j, const ModeShape& m);
 void to_json(nlohmann::json& j, const Spectrum& s);
-void to_json(nlohmann::json& j, const Peak& p);
 void to_json(nlohmann::json& j, const PeakSearch& s);
 void to_json(nlohmann::json& j, ModeFate f);
 void to_json(nlohmann::json& j, const TrackedMode& m);

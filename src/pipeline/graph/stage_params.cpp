@@ -7,6 +7,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "core/field_list.hpp"
+
 namespace gs::pipeline::params {
 
 namespace {
@@ -44,118 +46,23 @@ void fields(dem::Material& m, F&& f) {
   dem::material_fields(m, f);
 }
 
-template <class F>
-void fields(dem::StepSettings& s, F&& f) {
-  f("dt", s.dt);
-  f("skin", s.skin);
-  f("gravity", s.gravity);
-  f("overlap_limit", s.overlap_limit);
-}
-
-template <class F>
-void fields(protocols::ServoSettings& s, F&& f) {
-  f("max_speed", s.max_speed);
-  f("gain_p", s.gain_p);
-  f("gain_i", s.gain_i);
-}
-
-template <class F>
-void fields(protocols::EquilibriumCriterion& c, F&& f) {
-  f("enabled", c.enabled);
-  f("stress_tolerance", c.stress_tolerance);
-  f("kinetic_ratio", c.kinetic_ratio);
-  f("height_tolerance", c.height_tolerance);
-  f("window", c.window);
-  f("check_interval", c.check_interval);
-  f("consecutive", c.consecutive);
-  f("min_duration", c.min_duration);
-}
-
-template <class F>
-void fields(protocols::PackingParams& p, F&& f) {
-  f("count", p.count);
-  f("radius_small", p.radius_small);
-  f("radius_large", p.radius_large);
-  f("mass_fraction_small", p.mass_fraction_small);
-  f("lx", p.lx);
-  f("lz", p.lz);
-  f("height", p.height);
-  f("seed", p.seed);
-  f("material", p.material);
-  f("settings", p.settings);
-}
-
-template <class F>
-void fields(protocols::CompactionParams& c, F&& f) {
-  f("stress", c.stress);
-  f("duration", c.duration);
-  f("servo", c.servo);
-  f("criterion", c.criterion);
-}
-
-template <class F>
-void fields(protocols::PerturbationParams& p, F&& f) {
-  f("stress", p.stress);
-  f("duration", p.duration);
-  f("omega", p.omega);
-  f("relative_amplitude", p.relative_amplitude);
-  f("servo", p.servo);
-  f("criterion", p.criterion);
-}
-
-template <class F>
-void fields(protocols::RelaxationParams& r, F&& f) {
-  f("stress", r.stress);
-  f("duration", r.duration);
-  f("servo", r.servo);
-  f("criterion", r.criterion);
-}
-
-template <class F>
-void fields(Preparation& p, F&& f) {
-  f("compaction", p.compaction);
-  f("perturbation", p.perturbation);
-  f("relaxation", p.relaxation);
-}
-
-template <class F>
-void fields(protocols::CycleParams& p, F&& f) {
-  f("paper_rate", p.paper_rate);
-  f("lid_speed", p.lid_speed);
-  f("leg_time", p.leg_time);
-  f("strain_amplitude", p.strain_amplitude);
-  f("transit_times", p.transit_times);
-  f("samples_per_leg", p.samples_per_leg);
-  f("servo", p.servo);
-}
-
-template <class F>
-void fields(protocols::RefinementSettings& r, F&& f) {
-  f("enabled", r.enabled);
-  f("tolerance", r.tolerance);
-  f("factor", r.factor);
-  f("max_levels", r.max_levels);
-  f("half_width", r.half_width);
-  f("min_relative_prominence", r.min_relative_prominence);
-  f("fit_level", r.fit_level);
-  f("fit_half_window", r.fit_half_window);
-  f("min_fit_points", r.min_fit_points);
-}
-
-template <class F>
-void fields(protocols::ProbeLayout& p, F&& f) {
-  f("layer_bottom", p.layer_bottom);
-  f("layer_top", p.layer_top);
-  f("section_thickness", p.section_thickness);
-  f("slabs", p.slabs);
-}
-
-template <class F>
-void fields(protocols::PeriodServoSettings& s, F&& f) {
-  f("gain_p", s.gain_p);
-  f("gain_i", s.gain_i);
-  f("max_speed", s.max_speed);
-}
+GS_DESCRIBE(dem::StepSettings, dt, skin, gravity, overlap_limit)
+GS_DESCRIBE(protocols::ServoSettings, max_speed, gain_p, gain_i)
+GS_DESCRIBE(protocols::EquilibriumCriterion, enabled, stress_tolerance, kinetic_ratio,
+            height_tolerance, window, check_interval, consecutive, min_duration)
+GS_DESCRIBE(protocols::PackingParams, count, radius_small, radius_large, mass_fraction_small, lx,
+            lz, height, seed, material, settings)
+GS_DESCRIBE(protocols::CompactionParams, stress, duration, servo, criterion)
+GS_DESCRIBE(protocols::PerturbationParams, stress, duration, omega, relative_amplitude, servo,
+            criterion)
+GS_DESCRIBE(protocols::RelaxationParams, stress, duration, servo, criterion)
+GS_DESCRIBE(Preparation, compaction, perturbation, relaxation)
+GS_DESCRIBE(protocols::CycleParams, paper_rate, lid_speed, leg_time, strain_amplitude,
+            transit_times, samples_per_leg, servo)
+GS_DESCRIBE(protocols::RefinementSettings, enabled, tolerance, factor, max_levels, half_width,
+            min_relative_prominence, fit_level, fit_half_window, min_fit_points)
+GS_DESCRIBE(protocols::ProbeLayout, layer_bottom, layer_top, section_thickness, slabs)
+GS_DESCRIBE(protocols::PeriodServoSettings, gain_p, gain_i, max_speed)
 
 template <class F>
 void fields(protocols::BoundarySettings& b, F&& f) {
@@ -163,64 +70,32 @@ void fields(protocols::BoundarySettings& b, F&& f) {
                                              protocols::bottom_boundary_from_string});
   f("period_servo", b.period_servo);
   f("reference_servo", b.reference);
-  f("settle_periods", b.settle_periods);
-  f("repeat_unconfined", b.repeat_unconfined);
+  GS_FIELDS(f, b, settle_periods, repeat_unconfined)
 }
 
-template <class F>
-void fields(protocols::SteadyStateEnd& e, F&& f) {
-  f("enabled", e.enabled);
-  f("window_periods", e.window_periods);
-  f("min_periods", e.min_periods);
-  f("tolerance", e.tolerance);
-}
+GS_DESCRIBE(protocols::SteadyStateEnd, enabled, window_periods, min_periods, tolerance)
 
 /// The sweep's step parameters and plan in one flat object; the refinement is added apart
 /// (only when it is on, so that a fixed plan's key does not depend on refinement settings).
 template <class F>
 void fields(Sweep& s, F&& f) {
   protocols::AcStepParams& p = s.step;
-  f("stress", p.stress);
-  f("amplitude", p.amplitude);
-  f("periods", p.periods);
-  f("averaging_periods", p.averaging_periods);
-  f("samples_per_period", p.samples_per_period);
-  f("probe", p.probe);
-  f("boundary", p.boundary);
-  f("confinement_tolerance", p.confinement_tolerance);
-  f("steady_state", p.steady_state);
-  f("omegas", s.omegas);
-  f("friction", s.friction);
-  f("dt", s.dt);
+  GS_FIELDS(f, p, stress, amplitude, periods, averaging_periods, samples_per_period, probe,
+            boundary, confinement_tolerance, steady_state)
+  GS_FIELDS(f, s, omegas, friction, dt)
   f("series", Named<SeriesStorage>{s.series, series_name, series_parse});
 }
 
 template <class F>
 void fields(analysis::PeakOptions& p, F&& f) {
-  f("min_prominence", p.min_prominence);
-  f("min_relative_prominence", p.min_relative_prominence);
-  f("fit_level", p.fit_level);
-  f("fit_half_window", p.fit_half_window);
-  f("omega_min", p.omega_min);
+  GS_FIELDS(f, p, min_prominence, min_relative_prominence, fit_level, fit_half_window, omega_min)
   f("omega_max", Bound{p.omega_max});
   f("power_spectrum", p.power_spectrum);
 }
 
-template <class F>
-void fields(analysis::HertzScalingOptions& h, F&& f) {
-  f("omega_exponent", h.omega_exponent);
-  f("strain_exponent", h.strain_exponent);
-  f("reference_stress", h.reference_stress);
-  f("master_points", h.master_points);
-  f("min_overlap_points", h.min_overlap_points);
-}
-
-template <class F>
-void fields(analysis::SofteningOptions& s, F&& f) {
-  f("drop_fraction", s.drop_fraction);
-  f("plateau_points", s.plateau_points);
-  f("log_interpolation", s.log_interpolation);
-}
+GS_DESCRIBE(analysis::HertzScalingOptions, omega_exponent, strain_exponent, reference_stress,
+            master_points, min_overlap_points)
+GS_DESCRIBE(analysis::SofteningOptions, drop_fraction, plateau_points, log_interpolation)
 
 template <class T>
 concept Described = requires(T& x) {
@@ -290,26 +165,21 @@ T read(const Json& j) {
 
 }  // namespace
 
-Json packing_to_json(const protocols::PackingParams& p) {
-  return encode(p);
-}
-protocols::PackingParams packing_from_json(const Json& j) {
-  return read<protocols::PackingParams>(j);
-}
+// The parameter sets whose JSON form is their field list, as it is.
+#define GS_PARAMS_JSON(name, Type)       \
+  Json name##_to_json(const Type& x) {   \
+    return encode(x);                    \
+  }                                      \
+  Type name##_from_json(const Json& j) { \
+    return read<Type>(j);                \
+  }
 
-Json preparation_to_json(const Preparation& p) {
-  return encode(p);
-}
-Preparation preparation_from_json(const Json& j) {
-  return read<Preparation>(j);
-}
-
-Json cycle_to_json(const protocols::CycleParams& p) {
-  return encode(p);
-}
-protocols::CycleParams cycle_from_json(const Json& j) {
-  return read<protocols::CycleParams>(j);
-}
+GS_PARAMS_JSON(packing, protocols::PackingParams)
+GS_PARAMS_JSON(preparation, Preparation)
+GS_PARAMS_JSON(cycle, protocols::CycleParams)
+GS_PARAMS_JSON(peaks, analysis::PeakOptions)
+GS_PARAMS_JSON(hertz, analysis::HertzScalingOptions)
+GS_PARAMS_JSON(softening, analysis::SofteningOptions)
 
 Json refinement_to_json(const protocols::RefinementSettings& r) {
   Json j = encode(r);
@@ -329,27 +199,6 @@ Sweep sweep_from_json(const Json& j) {
   Sweep s = read<Sweep>(j);
   if (j.contains("refinement")) s.refinement = refinement_from_json(j.at("refinement"));
   return s;
-}
-
-Json peaks_to_json(const analysis::PeakOptions& p) {
-  return encode(p);
-}
-analysis::PeakOptions peaks_from_json(const Json& j) {
-  return read<analysis::PeakOptions>(j);
-}
-
-Json hertz_to_json(const analysis::HertzScalingOptions& h) {
-  return encode(h);
-}
-analysis::HertzScalingOptions hertz_from_json(const Json& j) {
-  return read<analysis::HertzScalingOptions>(j);
-}
-
-Json softening_to_json(const analysis::SofteningOptions& s) {
-  return encode(s);
-}
-analysis::SofteningOptions softening_from_json(const Json& j) {
-  return read<analysis::SofteningOptions>(j);
 }
 
 }  // namespace gs::pipeline::params

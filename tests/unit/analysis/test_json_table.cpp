@@ -66,6 +66,43 @@ TEST(Json, NonFiniteAndMissingBecomeNull) {
   EXPECT_NO_THROW((void)json(s).dump());
 }
 
+TEST(Json, APeakHasTheSameFieldsAsJsonAndAsTableColumns) {
+  Peak p;
+  p.omega = 1.2e5;
+  p.grid_index = 7;
+  p.refined = true;
+  const json j = p;
+  PeakSearch s;
+  s.peaks = {p, p};
+  const Table t = to_table(s);
+  ASSERT_EQ(t.rows(), 2u);
+  ASSERT_EQ(t.cols(), j.size());
+  for (const std::string& name : t.names()) EXPECT_TRUE(j.contains(name)) << name;
+  EXPECT_EQ(t.column("grid_index")[1], 7.0);
+  EXPECT_EQ(t.column("refined")[0], 1.0);
+  EXPECT_EQ(j["refined"], true);
+  // No peak: the same columns, no rows, so that a table reader still finds them.
+  EXPECT_EQ(to_table(PeakSearch{}).names(), t.names());
+  EXPECT_EQ(to_table(PeakSearch{}).rows(), 0u);
+}
+
+TEST(Json, ASpectrumWritesItsOptionalColumnsOnlyWhenItHasThem) {
+  Spectrum s;
+  s.omega = {1e5, 2e5};
+  s.local_strain = s.phase = s.drive_strain = s.transfer = {1.0, 2.0};
+  json j = s;
+  Table t = to_table(s);
+  EXPECT_EQ(j.size(), 5u);
+  EXPECT_EQ(t.cols(), 5u);
+  EXPECT_FALSE(j.contains("coordination"));
+  s.coordination = {4.5, 4.6};
+  j = s;
+  t = to_table(s);
+  EXPECT_EQ(j["coordination"][1], 4.6);
+  EXPECT_EQ(t.column("coordination")[1], 4.6);
+  EXPECT_FALSE(t.has_column("slipping_ratio"));
+}
+
 TEST(Json, EnumsAreNamed) {
   TrackedMode m;
   m.fate = ModeFate::Merged;

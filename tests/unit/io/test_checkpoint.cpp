@@ -186,6 +186,31 @@ TEST(Checkpoint, EmptyStateRoundTrips) {
   expect_bitwise_equal(empty, read_checkpoint(path));
 }
 
+/// A period servo part-way through its window: three of floor(2.5) + 1 = 3 entries filled.
+PeriodServoLaw period_servo(double period_steps) {
+  PeriodServoLaw s;
+  s.target_stress = 6.95e5;
+  s.compliance = 1.3e-11;
+  s.period_steps = period_steps;
+  s.history = {6.9e5, 7.01e5, 6.97e5};
+  s.filled = 3;
+  s.next = 1;
+  s.sum = 6.9e5 + 7.01e5 + 6.97e5;
+  s.integral = -2.5e-3;
+  return s;
+}
+
+TEST(Checkpoint, APeriodServoWhoseRingDoesNotFitItsPeriodIsRefused) {
+  ScratchDir dir("checkpoint_period_servo");
+  const std::string path = dir.file("state.h5");
+  DemState s;
+  s.walls[0].normal_law = period_servo(7.0);  // needs 8 entries, holds 3
+  write_checkpoint(path, s);
+  const std::string message = error_of(path);
+  EXPECT_NE(message.find("history holds 3 stresses"), std::string::npos) << message;
+  EXPECT_NE(message.find("= 8"), std::string::npos) << message;
+}
+
 TEST(Checkpoint, EveryMotionLawRoundTrips) {
   ScratchDir dir("checkpoint_laws");
   const std::vector<MotionLaw> laws = {FixedLaw{},
@@ -193,7 +218,9 @@ TEST(Checkpoint, EveryMotionLawRoundTrips) {
                                        RampLaw{{0.0, 1e-4, 3e-4}, {0.0, 5e-6, -1e-6}},
                                        SineLaw{4e-3, 1e-7, 6283.185307179586, 1e-5, -0.5},
                                        TriangleLaw{2e-3, 0.01, 1e-3, 5e-4},
-                                       ServoLaw{7e5, 3.0, 0.02, 40.0, -1.25e-4}};
+                                       ServoLaw{7e5, 3.0, 0.02, 40.0, -1.25e-4},
+                                       period_servo(2.5)};
+  ASSERT_EQ(laws.size(), std::variant_size_v<MotionLaw>);
   for (std::size_t k = 0; k < laws.size(); ++k) {
     DemState s;
     s.walls[0].normal_law = laws[k];

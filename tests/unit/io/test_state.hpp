@@ -89,6 +89,14 @@ inline bool same_law(const dem::MotionLaw& a, const dem::MotionLaw& b) {
     const auto& q = std::get<RampLaw>(b);
     return same_bytes(r->times, q.times) && same_bytes(r->positions, q.positions);
   }
+  if (const auto* p = std::get_if<PeriodServoLaw>(&a)) {
+    const auto& q = std::get<PeriodServoLaw>(b);
+    return same_bytes(p->history, q.history) && same_bytes(p->target_stress, q.target_stress) &&
+           same_bytes(p->compliance, q.compliance) && same_bytes(p->gain_p, q.gain_p) &&
+           same_bytes(p->gain_i, q.gain_i) && same_bytes(p->max_speed, q.max_speed) &&
+           same_bytes(p->period_steps, q.period_steps) && p->filled == q.filled &&
+           p->next == q.next && same_bytes(p->sum, q.sum) && same_bytes(p->integral, q.integral);
+  }
   // The other laws are plain structs of doubles: compare them as bytes.
   return std::visit(
       [&](const auto& x) {

@@ -1,0 +1,33 @@
+#pragma once
+// A struct's stored members named once: GS_FIELDS(f, obj, a, b, c) expands to
+//   f("a", obj.a); f("b", obj.b); f("c", obj.c);
+// so that every writer and reader that walks a record (JSON, HDF5 attributes, table columns,
+// cache keys) uses the member's own name as its key and cannot spell it two ways. A member
+// stored under another name, or through an adapter, is written out by hand beside the list.
+//
+// The expansion is the C++20 __VA_OPT__ recursion (each GS_FIELDS_EXPAND level rescans its
+// argument 4 times; four levels allow 256 members, far more than any record holds).
+
+#define GS_FIELDS_PARENS ()
+#define GS_FIELDS_EXPAND(...) \
+  GS_FIELDS_EXPAND3(GS_FIELDS_EXPAND3(GS_FIELDS_EXPAND3(GS_FIELDS_EXPAND3(__VA_ARGS__))))
+#define GS_FIELDS_EXPAND3(...) \
+  GS_FIELDS_EXPAND2(GS_FIELDS_EXPAND2(GS_FIELDS_EXPAND2(GS_FIELDS_EXPAND2(__VA_ARGS__))))
+#define GS_FIELDS_EXPAND2(...) \
+  GS_FIELDS_EXPAND1(GS_FIELDS_EXPAND1(GS_FIELDS_EXPAND1(GS_FIELDS_EXPAND1(__VA_ARGS__))))
+#define GS_FIELDS_EXPAND1(...) __VA_ARGS__
+
+#define GS_FIELDS_ONE(f, obj, member, ...) \
+  f(#member, (obj).member);                \
+  __VA_OPT__(GS_FIELDS_AGAIN GS_FIELDS_PARENS(f, obj, __VA_ARGS__))
+#define GS_FIELDS_AGAIN() GS_FIELDS_ONE
+
+#define GS_FIELDS(f, obj, ...) __VA_OPT__(GS_FIELDS_EXPAND(GS_FIELDS_ONE(f, obj, __VA_ARGS__)))
+
+// Declares `fields(obj, f)` for a record whose stored members are exactly the listed ones, the
+// form the record walkers look for. `Type` may be const-qualified for a write-only walk.
+#define GS_DESCRIBE(Type, ...)     \
+  template <class F>               \
+  void fields(Type& obj, F&& f) {  \
+    GS_FIELDS(f, obj, __VA_ARGS__) \
+  }
