@@ -44,8 +44,8 @@ void fields(const SineFit& s, F&& f) {
   f("harmonics", Harmonics{s.harmonic_amplitudes, s.harmonic_phases});
 }
 
-GS_DESCRIBE(const OscillationFit, omega, mean, amplitude, phase, first_sample, samples_used, fit)
-GS_DESCRIBE(const CycleFit, slope, intercept, slope_stderr, r_squared, slope_strain_rising,
+GS_DESCRIBE(OscillationFit, omega, mean, amplitude, phase, first_sample, samples_used, fit)
+GS_DESCRIBE(CycleFit, slope, intercept, slope_stderr, r_squared, slope_strain_rising,
             slope_strain_falling, loop_area, hysteresis_ratio, samples)
 
 template <class F>
@@ -57,7 +57,7 @@ void fields(const ElasticModuli& m, F&& f) {
   GS_FIELDS(f, m, young, poisson, bulk, shear_modulus, compression, shear)
 }
 
-GS_DESCRIBE(const PowerLawFit, exponent, prefactor, exponent_stderr, confidence, exponent_low,
+GS_DESCRIBE(PowerLawFit, exponent, prefactor, exponent_stderr, confidence, exponent_low,
             exponent_high, r_squared, samples)
 
 template <class F>
@@ -68,9 +68,9 @@ void fields(const SoundSpeed& s, F&& f) {
   f("modulus", s.modulus);
 }
 
-GS_DESCRIBE(const Peak, omega, height, omega_uncertainty, height_uncertainty, prominence,
-            grid_index, grid_omega, grid_height, half_power_width, q_factor, refined,
-            window_clipped, fit_points, fit_residual_rms)
+GS_DESCRIBE(Peak, omega, height, omega_uncertainty, height_uncertainty, prominence, grid_index,
+            grid_omega, grid_height, half_power_width, q_factor, refined, window_clipped,
+            fit_points, fit_residual_rms)
 
 template <class T>
 concept ScalarResult = requires(const T& x) {

@@ -12,7 +12,8 @@ target_link_libraries(grainsweep PRIVATE grainsweep_io grainsweep_protocols grai
 # accuracy) need the workflow engine.
 if(TARGET grainsweep_pipeline)
   target_sources(grainsweep PRIVATE protocol_command.cpp campaign_runner.cpp run_command.cpp
-    slurm_options.cpp node_command.cpp workflow_commands.cpp report_command.cpp accuracy_command.cpp)
+    slurm_options.cpp node_command.cpp workflow_commands.cpp report_command.cpp accuracy_command.cpp
+    common_options.cpp)
   target_link_libraries(grainsweep PRIVATE grainsweep_pipeline)
   target_compile_definitions(grainsweep PRIVATE GS_WITH_PIPELINE=1)
 endif()

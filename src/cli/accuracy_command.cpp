@@ -9,7 +9,9 @@
 
 #include "cli/campaign_runner.hpp"
 #include "cli/command_exit.hpp"
+#include "cli/common_options.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/subcommand.hpp"
 #include "core/error.hpp"
 #include "pipeline/report/accuracy.hpp"
 #include "pipeline/workflow/workflow_source.hpp"
@@ -99,25 +101,23 @@ int accuracy(const AccuracyCli& o) {
 }  // namespace
 
 void add_accuracy_command(CLI::App& bench) {
-  auto opt = std::make_shared<AccuracyCli>();
-  CLI::App* a = bench.add_subcommand(
-      "accuracy",
+  auto [a, opt] = add_subcommand<AccuracyCli>(
+      bench, "accuracy",
       "Run reference sweeps and their variants, then tabulate error against cost "
       "(docs/accuracy.md)");
-  a->add_option("workflow", opt->workflow, "Workflow JSON of references and '--' variants")
+  add_workflow_argument(a, opt->workflow, "Workflow JSON of references and '--' variants")
       ->capture_default_str();
   a->add_flag("--quick", opt->quick,
               "The embedded workflows/accuracy-quick.json (a few minutes on 2 cores)");
   a->add_flag("--from-cache", opt->from_cache,
               "Run nothing: compare the pairs the cache already holds (the others are listed)");
-  a->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
+  add_cache_option(a, opt->cache);
   a->add_option("--to", opt->to, "Where accuracy.csv, accuracy.md and the figure go")
       ->capture_default_str();
   a->add_option("-j,--threads", opt->threads, "Nodes run at once (0: one per core)")
       ->check(integer_in(0, 4096, "a thread count"));
-  a->add_option("--python", opt->python, "Python interpreter with matplotlib");
-  a->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
-      ->capture_default_str();
+  add_python_option(a, opt->python);
+  add_progress_interval_option(a, opt->interval);
   exit_with(a, [opt] { return accuracy(*opt); });
 }
 

@@ -3,6 +3,7 @@
 #include "cli/accuracy_command.hpp"
 #include "cli/bench_kernel.hpp"
 #include "cli/pipeline_unavailable.hpp"
+#include "cli/subcommand.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -171,8 +172,8 @@ void add_bench_command(CLI::App& app) {
   add_unavailable_command(*bench, "accuracy", "Error against cost of sweep variants");
 #endif
 
-  auto p = std::make_shared<PrepareOptions>();
-  CLI::App* prep = bench->add_subcommand("prepare", "Build and save the dense benchmark packing");
+  auto [prep, p] = add_subcommand<PrepareOptions>(*bench, "prepare",
+                                                  "Build and save the dense benchmark packing");
   prep->add_option("--beads", p->beads, "Bead count")
       ->capture_default_str()
       ->check(integer_in(1, 10'000'000, "a bead count"));
@@ -193,8 +194,8 @@ void add_bench_command(CLI::App& app) {
       ->check(output_file());
   prep->callback([p] { prepare(*p); });
 
-  auto r = std::make_shared<RunOptions>();
-  CLI::App* run = bench->add_subcommand("run", "Time steady stepping of the packed scene");
+  auto [run, r] =
+      add_subcommand<RunOptions>(*bench, "run", "Time steady stepping of the packed scene");
   run->add_option("--scene", r->scene, "Scene JSON")->capture_default_str()->check(input_file());
   run->add_option("--steps", r->steps, "Timed steps")
       ->capture_default_str()
@@ -223,9 +224,8 @@ void add_bench_command(CLI::App& app) {
     std::string scene = "data/bench/packed_4100.json", out;
     int copies = 4;
   };
-  auto t = std::make_shared<TileOptions>();
-  CLI::App* tile = bench->add_subcommand(
-      "tile",
+  auto [tile, t] = add_subcommand<TileOptions>(
+      *bench, "tile",
       "Write copies x copies images of a packed scene side by side in x and z (same height, "
       "copies^2 times the beads), for the cost's growth with the bead count");
   tile->add_option("--scene", t->scene, "Scene JSON")->capture_default_str()->check(input_file());

@@ -5,6 +5,7 @@
 // each repetition, for every ContactModel specialisation.
 
 #include "cli/bench_kernel.hpp"
+#include "cli/subcommand.hpp"
 
 #include "cli/option_checks.hpp"
 
@@ -114,9 +115,9 @@ void run_kernel(const KernelOptions& o) {
 }  // namespace
 
 void add_bench_kernel_command(CLI::App& bench) {
-  auto o = std::make_shared<KernelOptions>();
-  CLI::App* k = bench.add_subcommand(
-      "kernel", "Time the pair-force kernel alone for each set of contact terms (frozen list)");
+  auto [k, o] = add_subcommand<KernelOptions>(
+      bench, "kernel",
+      "Time the pair-force kernel alone for each set of contact terms (frozen list)");
   k->add_option("--scene", o->scene, "Scene JSON")->capture_default_str()->check(input_file());
   k->add_option("--repetitions", o->repetitions, "Kernel passes per timed block")
       ->capture_default_str()

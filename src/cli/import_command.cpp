@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/subcommand.hpp"
 #include "io/lammps_import.hpp"
 #include "io/scene_json.hpp"
 #include "io/scene_writer.hpp"
@@ -51,8 +52,7 @@ void run_import(ImportOptions& o, const char* code) {
 }
 
 void add_code(CLI::App& import, const char* code, const char* description) {
-  auto o = std::make_shared<ImportOptions>();
-  CLI::App* cmd = import.add_subcommand(code, description);
+  auto [cmd, o] = add_subcommand<ImportOptions>(import, code, description);
   cmd->add_option("--data", o->import.data_file,
                   "LAMMPS data file, atom_style granular or sphere (id type diameter density x y "
                   "z; e.g. from write_data)")

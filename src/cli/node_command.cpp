@@ -7,6 +7,8 @@
 #include <memory>
 
 #include "cli/command_exit.hpp"
+#include "cli/common_options.hpp"
+#include "cli/subcommand.hpp"
 #include "pipeline/exec/console_observer.hpp"
 #include "pipeline/exec/node_runner.hpp"
 #include "pipeline/store/cache_lock.hpp"
@@ -104,27 +106,24 @@ int run_node(const NodeOptionsCli& o) {
 }  // namespace
 
 void add_node_command(CLI::App& app) {
-  auto opt = std::make_shared<NodeOptionsCli>();
-  CLI::App* cmd = app.add_subcommand(
-      "node",
+  auto [cmd, opt] = add_subcommand<NodeOptionsCli>(
+      app, "node",
       "Compute exactly one node of a campaign from its cached inputs (what a cluster job runs); "
       "exit 0 done, 130 stopped at a checkpoint, 75 busy elsewhere, 4 an input is missing, "
       "1 failed");
-  cmd->add_option("workflow", opt->workflow, "Workflow JSON (docs/workflow-format.md)")->required();
+  add_workflow_argument(cmd, opt->workflow, "Workflow JSON (docs/workflow-format.md)")->required();
   cmd->add_option("node", opt->node,
                   "The node's label (as grainsweep status prints it) or key (at least 8 leading "
                   "hex digits)")
       ->required();
-  cmd->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
+  add_cache_option(cmd, opt->cache);
   cmd->add_option("--threads,-j", opt->threads, "Stepper threads of a DEM node")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--wait", opt->wait,
                 "When another process is computing the node, wait for it instead of exiting 75");
   cmd->add_flag("--quiet,-q", opt->quiet, "Print only failures and the last line");
-  cmd->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  add_progress_interval_option(cmd, opt->interval);
   exit_with(cmd, [opt] { return run_node(*opt); });
 }
 

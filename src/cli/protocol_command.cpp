@@ -7,7 +7,9 @@
 
 #include "cli/campaign_runner.hpp"
 #include "cli/command_exit.hpp"
+#include "cli/common_options.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/subcommand.hpp"
 #include "core/error.hpp"
 #include "io/atomic_write.hpp"
 #include "io/hdf5/checkpoint.hpp"
@@ -33,16 +35,13 @@ struct Common {
 };
 
 void add_common_options(CLI::App* cmd, Common& c) {
-  cmd->add_option("--cache", c.cache, "Cache directory (shared with grainsweep run)")
-      ->capture_default_str();
+  add_cache_option(cmd, c.cache);
   cmd->add_option("--threads,-j", c.threads)->capture_default_str()->check(thread_count());
   cmd->add_option("--workflow-out", c.workflow_out,
                   "Where the one-sample workflow this command runs is written (default: beside "
                   "the sample, e.g. sample.sweep.json)")
       ->check(output_file());
-  cmd->add_option("--progress-interval", c.interval, "Seconds between progress lines")
-      ->capture_default_str()
-      ->check(positive_real("an interval", "s", 1e6));
+  add_progress_interval_option(cmd, c.interval);
 }
 
 /// `sample` with its ".h5" replaced by "." + command + ".json" (sample.h5 -> sample.sweep.json).
@@ -305,8 +304,8 @@ void add_protocol_command(CLI::App& app) {
       "the pipeline, with the workflow's defaults and cache");
   cmd->require_subcommand(1);
 
-  auto p = std::make_shared<PrepareOptions>();
-  CLI::App* prep = cmd->add_subcommand("prepare", "Packing, compaction, perturbation, relaxation");
+  auto [prep, p] = add_subcommand<PrepareOptions>(*cmd, "prepare",
+                                                  "Packing, compaction, perturbation, relaxation");
   p->beads_given =
       prep->add_option("--beads", p->beads, "Bead count (default: the workflow's, 4100)")
           ->check(integer_in(1, 10'000'000, "a bead count"));
@@ -344,8 +343,8 @@ void add_protocol_command(CLI::App& app) {
   add_common_options(prep, p->common);
   exit_with(prep, [p] { return prepare(*p); });
 
-  auto c = std::make_shared<CyclesOptions>();
-  CLI::App* cyc = cmd->add_subcommand("cycles", "Compression and shear cycles, K and G");
+  auto [cyc, c] =
+      add_subcommand<CyclesOptions>(*cmd, "cycles", "Compression and shear cycles, K and G");
   cyc->add_option("sample", c->sample)->capture_default_str()->check(input_file());
   cyc->add_option("--stress", c->stress, "The sample's confining stress [Pa] (default: its record)")
       ->check(positive_real("a confining stress", "Pa", 1e10));
@@ -356,8 +355,8 @@ void add_protocol_command(CLI::App& app) {
   add_common_options(cyc, c->common);
   exit_with(cyc, [c] { return cycles(*c); });
 
-  auto w = std::make_shared<SweepOptions>();
-  CLI::App* sw = cmd->add_subcommand("sweep", "A frequency sweep under the AC wall drive");
+  auto [sw, w] =
+      add_subcommand<SweepOptions>(*cmd, "sweep", "A frequency sweep under the AC wall drive");
   sw->add_option("sample", w->sample)->capture_default_str()->check(input_file());
   sw->add_option("--amplitude", w->amplitude, "A_drive [m]")
       ->capture_default_str()

@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "cli/command_exit.hpp"
+#include "cli/common_options.hpp"
+#include "cli/subcommand.hpp"
 #include "pipeline/report/report.hpp"
 #include "pipeline/store/cache_lock.hpp"
 #include "pipeline/workflow/workflow_source.hpp"
@@ -46,16 +48,13 @@ int report(const ReportCli& o) {
 }  // namespace
 
 void add_report_command(CLI::App& app) {
-  auto opt = std::make_shared<ReportCli>();
-  CLI::App* r = app.add_subcommand(
-      "report",
+  auto [r, opt] = add_subcommand<ReportCli>(
+      app, "report",
       "Draw the paper's figures (PNG, SVG, CSV) and report.md from the cache (docs/report.md)");
-  r->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)");
+  add_workflow_argument(r, opt->workflow, "Workflow JSON (default: the embedded demo)");
   r->add_option("--to", opt->to, "Target directory")->required();
-  r->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
-  r->add_option("--python", opt->python,
-                "Python interpreter with matplotlib (default: GRAINSWEEP_PYTHON, else the first "
-                "of /usr/bin/python3, python3, python that imports it)");
+  add_cache_option(r, opt->cache);
+  add_python_option(r, opt->python);
   r->add_flag("--wait", opt->wait, "Wait when another process holds the cache lock");
   exit_with(r, [opt] { return report(*opt); });
 }

@@ -8,9 +8,11 @@
 #include <mutex>
 
 #include "cli/command_exit.hpp"
+#include "cli/common_options.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/slurm_options.hpp"
 #include "cli/stop_signals.hpp"
+#include "cli/subcommand.hpp"
 #include "core/error.hpp"
 #include "pipeline/campaign_run.hpp"
 #include "pipeline/exec/console_observer.hpp"
@@ -128,14 +130,12 @@ int run(const RunOptionsCli& o) {
 }  // namespace
 
 void add_run_command(CLI::App& app) {
-  auto opt = std::make_shared<RunOptionsCli>();
-  CLI::App* cmd = app.add_subcommand(
-      "run",
+  auto [cmd, opt] = add_subcommand<RunOptionsCli>(
+      app, "run",
       "Run a campaign (the embedded workflows/demo.json without WORKFLOW), reusing cached "
       "nodes and resuming checkpoints");
-  cmd->add_option("workflow", opt->workflow, "Workflow JSON (docs/workflow-format.md)")
-      ->check(input_file());
-  cmd->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
+  add_workflow_argument(cmd, opt->workflow, "Workflow JSON (docs/workflow-format.md)");
+  add_cache_option(cmd, opt->cache);
   cmd->add_option("--threads,-j", opt->threads,
                   "Total threads: concurrent DEM nodes x stepper threads never exceeds it "
                   "(default: all cores)")
@@ -145,9 +145,7 @@ void add_run_command(CLI::App& app) {
       ->check(thread_count());
   cmd->add_flag("--wait", opt->wait, "Wait while gc holds the cache (other runs share it)");
   cmd->add_flag("--quiet,-q", opt->quiet, "Print only failures and the summary");
-  cmd->add_option("--progress-interval", opt->interval, "Seconds between progress lines")
-      ->capture_default_str()
-      ->check(positive_real("an interval", "s", 1e6));
+  add_progress_interval_option(cmd, opt->interval);
   add_executor_options(cmd, opt->executor);
   exit_with(cmd, [opt] { return run(*opt); });
 }

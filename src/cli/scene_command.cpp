@@ -7,6 +7,7 @@
 
 #include "cli/embedded_defaults.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/subcommand.hpp"
 #include "dem/integrate/time_step_rule.hpp"
 #include "dem/observe/observables.hpp"
 #include "dem/stepper.hpp"
@@ -134,10 +135,9 @@ int run_scene(const SceneOptions& opt) {
 }  // namespace
 
 void add_scene_command(CLI::App& app) {
-  auto opt = std::make_shared<SceneOptions>();
-  CLI::App* cmd = app.add_subcommand("scene",
-                                     "Run one DEM scene described in JSON "
-                                     "(the embedded default scene without FILE)");
+  auto [cmd, opt] = add_subcommand<SceneOptions>(app, "scene",
+                                                 "Run one DEM scene described in JSON "
+                                                 "(the embedded default scene without FILE)");
   cmd->add_option("file", opt->file, "Scene JSON (docs/scene-format.md)")->check(input_file());
   cmd->add_option("--threads,-j", opt->threads, "Worker threads (default: the scene's)")
       ->check(thread_count());

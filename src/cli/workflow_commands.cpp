@@ -6,7 +6,9 @@
 #include <memory>
 
 #include "cli/command_exit.hpp"
+#include "cli/common_options.hpp"
 #include "cli/option_checks.hpp"
+#include "cli/subcommand.hpp"
 #include "pipeline/exec/console_observer.hpp"
 #include "pipeline/exec/executor.hpp"
 #include "pipeline/report/export.hpp"
@@ -95,17 +97,15 @@ void gc(const Options& o) {
 }  // namespace
 
 void add_workflow_commands(CLI::App& app) {
-  auto opt = std::make_shared<Options>();
-  CLI::App* v = app.add_subcommand(
-      "validate", "Check a workflow file (docs/workflow-format.md) without running anything");
-  v->add_option("workflow", opt->workflow, "Workflow JSON")->required()->check(input_file());
+  auto [v, opt] = add_subcommand<Options>(
+      app, "validate", "Check a workflow file (docs/workflow-format.md) without running anything");
+  add_workflow_argument(v, opt->workflow, "Workflow JSON")->required();
   v->callback([opt] { validate(*opt); });
 
   CLI::App* s = app.add_subcommand(
       "status", "Every node of a campaign with its cache state, key and estimated DEM cost");
-  s->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)")
-      ->check(input_file());
-  s->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
+  add_workflow_argument(s, opt->workflow, "Workflow JSON (default: the embedded demo)");
+  add_cache_option(s, opt->cache);
   s->add_option("--rate", opt->rate, "Bead-steps per second per core for the time estimate")
       ->capture_default_str()
       ->check(positive_real("a rate", "bead-steps/s", 1e15));
@@ -115,10 +115,9 @@ void add_workflow_commands(CLI::App& app) {
 
   CLI::App* e = app.add_subcommand(
       "export", "Write a campaign's results (CSV tables, JSON summary, snapshots) from the cache");
-  e->add_option("workflow", opt->workflow, "Workflow JSON (default: the embedded demo)")
-      ->check(input_file());
+  add_workflow_argument(e, opt->workflow, "Workflow JSON (default: the embedded demo)");
   e->add_option("--to", opt->to, "Target directory")->required()->check(output_directory());
-  e->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
+  add_cache_option(e, opt->cache);
   e->add_flag("--wait", opt->wait, "Wait while gc holds the cache");
   exit_with(e, [opt] { return export_results(*opt); });
 
@@ -127,7 +126,7 @@ void add_workflow_commands(CLI::App& app) {
   g->add_option("workflows", opt->workflows, "Workflows whose entries are kept")
       ->required()
       ->check(input_file());
-  g->add_option("--cache", opt->cache, "Cache directory")->capture_default_str();
+  add_cache_option(g, opt->cache);
   g->add_flag("--dry-run", opt->dry_run, "Only report what would be removed");
   g->add_flag("--wait", opt->wait, "Wait until no run, node or export uses the cache");
   g->callback([opt] { gc(*opt); });

@@ -8,6 +8,9 @@
 // The expansion is the C++20 __VA_OPT__ recursion (each GS_FIELDS_EXPAND level rescans its
 // argument 4 times; four levels allow 256 members, far more than any record holds).
 
+#include <concepts>
+#include <type_traits>
+
 #define GS_FIELDS_PARENS ()
 #define GS_FIELDS_EXPAND(...) \
   GS_FIELDS_EXPAND3(GS_FIELDS_EXPAND3(GS_FIELDS_EXPAND3(GS_FIELDS_EXPAND3(__VA_ARGS__))))
@@ -25,9 +28,10 @@
 #define GS_FIELDS(f, obj, ...) __VA_OPT__(GS_FIELDS_EXPAND(GS_FIELDS_ONE(f, obj, __VA_ARGS__)))
 
 // Declares `fields(obj, f)` for a record whose stored members are exactly the listed ones, the
-// form the record walkers look for. `Type` may be const-qualified for a write-only walk.
-#define GS_DESCRIBE(Type, ...)     \
-  template <class F>               \
-  void fields(Type& obj, F&& f) {  \
-    GS_FIELDS(f, obj, __VA_ARGS__) \
+// form the record walkers look for; `obj` may be const (a writer) or not (a reader).
+#define GS_DESCRIBE(Type, ...)                          \
+  template <class Obj, class F>                         \
+  requires std::same_as<std::remove_const_t<Obj>, Type> \
+  void fields(Obj& obj, F&& f) {                        \
+    GS_FIELDS(f, obj, __VA_ARGS__)                      \
   }

@@ -42,29 +42,42 @@ void CsvWriter::close() {
   std::remove((path_ + ".partial").c_str());
 }
 
-ParticleCsv::ParticleCsv(const std::string& path)
-    : csv_(path, {"step", "time_s", "id", "radius_m", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s",
-                  "vz_m_s", "wx_rad_s", "wy_rad_s", "wz_rad_s"}) {}
+std::vector<std::string> ParticleRows::columns() {
+  return {"step",   "time_s", "id",     "radius_m", "x_m",      "y_m",     "z_m",
+          "vx_m_s", "vy_m_s", "vz_m_s", "wx_rad_s", "wy_rad_s", "wz_rad_s"};
+}
 
-void ParticleCsv::write(const dem::DemState& s) {
+void ParticleRows::write(CsvWriter& csv, const dem::DemState& s) {
   const dem::Particles& p = s.particles;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Vec3 &x = p.position[k], &v = p.velocity[k], &w = p.angular_velocity[k];
-    csv_.row(s.step, s.time, p.id[k], p.radius[k], x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), w.x(),
-             w.y(), w.z());
+    csv.row(s.step, s.time, p.id[k], p.radius[k], x.x(), x.y(), x.z(), v.x(), v.y(), v.z(), w.x(),
+            w.y(), w.z());
   }
 }
 
-WallCsv::WallCsv(const std::string& path)
-    : csv_(path, {"step", "time_s", "wall", "y_m", "x_m", "vy_m_s", "vx_m_s", "fx_N", "fy_N",
-                  "fz_N", "normal_stress_Pa", "shear_stress_Pa", "contacts"}) {}
+std::vector<std::string> WallRows::columns() {
+  return {"step",
+          "time_s",
+          "wall",
+          "y_m",
+          "x_m",
+          "vy_m_s",
+          "vx_m_s",
+          "fx_N",
+          "fy_N",
+          "fz_N",
+          "normal_stress_Pa",
+          "shear_stress_Pa",
+          "contacts"};
+}
 
-void WallCsv::write(const dem::DemState& s) {
+void WallRows::write(CsvWriter& csv, const dem::DemState& s) {
   for (int side = 0; side < 2; ++side) {
     const dem::Wall& w = s.walls[side];
-    csv_.row(s.step, s.time, side == 0 ? "bottom" : "top", w.y, w.x, w.velocity_y, w.velocity_x,
-             w.force.x(), w.force.y(), w.force.z(), dem::wall_normal_stress(w, side, s.box),
-             dem::wall_shear_stress(w, s.box), w.contacts);
+    csv.row(s.step, s.time, side == 0 ? "bottom" : "top", w.y, w.x, w.velocity_y, w.velocity_x,
+            w.force.x(), w.force.y(), w.force.z(), dem::wall_normal_stress(w, side, s.box),
+            dem::wall_shear_stress(w, s.box), w.contacts);
   }
 }
 

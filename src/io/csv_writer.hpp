@@ -36,27 +36,35 @@ class CsvWriter {
   bool closed_ = false;
 };
 
-/// particles.csv: step, time_s, id, radius_m, x_m..z_m, vx_m_s.., wx_rad_s..
-class ParticleCsv {
+/// One CSV file of rows drawn from the state at each output step: `Rows` gives the header
+/// (`columns()`) and the rows (`write(csv, inputs...)`).
+template <class Rows>
+class StateCsv {
  public:
-  explicit ParticleCsv(const std::string& path);
-  void write(const dem::DemState& state);
+  explicit StateCsv(const std::string& path) : csv_(path, Rows::columns()) {}
+  template <class... Inputs>
+  void write(const Inputs&... inputs) {
+    Rows::write(csv_, inputs...);
+  }
   void close() { csv_.close(); }
 
  private:
   CsvWriter csv_;
 };
+
+/// particles.csv: step, time_s, id, radius_m, x_m..z_m, vx_m_s.., wx_rad_s..
+struct ParticleRows {
+  static std::vector<std::string> columns();
+  static void write(CsvWriter& csv, const dem::DemState& state);
+};
+using ParticleCsv = StateCsv<ParticleRows>;
 
 /// walls.csv: step, time_s, wall, y_m, x_m, vy_m_s, vx_m_s, fx_N, fy_N, fz_N, normal_stress_Pa,
 /// shear_stress_Pa, contacts
-class WallCsv {
- public:
-  explicit WallCsv(const std::string& path);
-  void write(const dem::DemState& state);
-  void close() { csv_.close(); }
-
- private:
-  CsvWriter csv_;
+struct WallRows {
+  static std::vector<std::string> columns();
+  static void write(CsvWriter& csv, const dem::DemState& state);
 };
+using WallCsv = StateCsv<WallRows>;
 
 }  // namespace gs::io

@@ -1,7 +1,9 @@
 #include "protocols/preparation.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
+#include "core/field_list.hpp"
 #include "dem/observe/observables.hpp"
 #include "protocols/stage_runner.hpp"
 
@@ -15,26 +17,38 @@ json StageReport::to_json() const {
           {"steps", steps},   {"wall_seconds", wall_seconds}};
 }
 
+namespace {
+
+GS_DESCRIBE(StageCursor, start_time, steps_done, start_height, next_check, passed_checks,
+            check_times, check_heights)
+
+}  // namespace
+
 json StageCursor::to_json() const {
-  return {{"start_time", start_time},       {"steps_done", steps_done},
-          {"start_height", start_height},   {"next_check", next_check},
-          {"passed_checks", passed_checks}, {"check_times", check_times},
-          {"check_heights", check_heights}};
+  json j = json::object();
+  fields(*this, [&j](const char* key, const auto& member) { j[key] = member; });
+  return j;
 }
 
 StageCursor StageCursor::from_json(const json& j) {
   StageCursor c;
-  c.start_time = j.at("start_time").get<Real>();
-  c.steps_done = j.at("steps_done").get<std::int64_t>();
-  c.start_height = j.at("start_height").get<Real>();
-  c.next_check = j.at("next_check").get<Real>();
-  c.passed_checks = j.at("passed_checks").get<int>();
-  c.check_times = j.at("check_times").get<std::vector<Real>>();
-  c.check_heights = j.at("check_heights").get<std::vector<Real>>();
+  fields(c, [&j](const char* key, auto& member) {
+    member = j.at(key).get<std::remove_cvref_t<decltype(member)>>();
+  });
   return c;
 }
 
 namespace {
+
+/// A stage that runs for its planned duration or until its criterion holds.
+template <class Params>
+StageLoop stage_loop(const char* name, const Params& p) {
+  StageLoop loop;
+  loop.name = name;
+  loop.duration = p.duration;
+  loop.criterion = p.criterion;
+  return loop;
+}
 
 dem::ServoLaw servo_law(Real stress, const ServoSettings& s) {
   dem::ServoLaw law;
@@ -49,10 +63,7 @@ dem::ServoLaw servo_law(Real stress, const ServoSettings& s) {
 
 StageReport run_compaction(dem::DemState& state, const CompactionParams& p, StageContext& ctx,
                            std::optional<StageCursor> resume) {
-  StageLoop loop;
-  loop.name = "compaction";
-  loop.duration = p.duration;
-  loop.criterion = p.criterion;
+  StageLoop loop = stage_loop("compaction", p);
   loop.configure = [&p](dem::DemState& s, const StageCursor&) {
     s.walls[0].normal_law = servo_law(p.stress, p.servo);
     s.walls[1].normal_law = servo_law(p.stress, p.servo);
@@ -67,10 +78,7 @@ StageReport run_compaction(dem::DemState& state, const CompactionParams& p, Stag
 
 StageReport run_perturbation(dem::DemState& state, const PerturbationParams& p, StageContext& ctx,
                              std::optional<StageCursor> resume) {
-  StageLoop loop;
-  loop.name = "perturbation";
-  loop.duration = p.duration;
-  loop.criterion = p.criterion;
+  StageLoop loop = stage_loop("perturbation", p);
   loop.configure = [&p](dem::DemState& s, const StageCursor& cur) {
     dem::SineLaw sine;
     sine.base = s.walls[0].y;
@@ -85,10 +93,7 @@ StageReport run_perturbation(dem::DemState& state, const PerturbationParams& p, 
 
 StageReport run_relaxation(dem::DemState& state, const RelaxationParams& p, StageContext& ctx,
                            std::optional<StageCursor> resume) {
-  StageLoop loop;
-  loop.name = "relaxation";
-  loop.duration = p.duration;
-  loop.criterion = p.criterion;
+  StageLoop loop = stage_loop("relaxation", p);
   loop.configure = [&p](dem::DemState& s, const StageCursor&) {
     s.walls[0].normal_law = dem::FixedLaw{};
     s.walls[1].normal_law = servo_law(p.stress, p.servo);

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "dem/contact/mixing.hpp"
 #include "dem/observe/observables.hpp"
 #include "dem/stepper.hpp"
 #include "dem/walls/wall_motion.hpp"
@@ -13,25 +12,6 @@
 namespace gs::protocols {
 
 using nlohmann::json;
-
-Real affine_uniaxial_modulus(const dem::DemState& s) {
-  const dem::Particles& p = s.particles;
-  const dem::ContactConstants c = dem::make_contact_constants(s.material);
-  Real sum = 0;
-  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
-    const Index i = s.pairs.i[k], j = s.pairs.j[k];
-    const Vec3 d = s.box.minimum_image(p.position[i] - p.position[j]);
-    const Real dist = d.norm();
-    const Real overlap = p.radius[i] + p.radius[j] - dist;
-    if (overlap <= 0) continue;
-    // Tangent Hertz stiffness dF/d delta = 2 Y* sqrt(R* delta); (b.y)^2 (n.y)^2 = d_y^4 / d^2.
-    const Real stiffness = 2 * c.effective_youngs *
-                           std::sqrt(dem::effective_radius(p.radius[i], p.radius[j]) * overlap);
-    sum += stiffness * std::pow(d.y(), 4) / (dist * dist);
-  }
-  const Real volume = s.box.area() * (s.walls[1].y - s.walls[0].y);
-  return sum / volume;
-}
 
 json CycleSeries::to_json() const {
   return {{"kind", kind},
@@ -58,7 +38,7 @@ CycleSeries run_cycle(dem::DemState& s, const CycleParams& p, StageContext& ctx,
   const Real l0 = s.walls[1].y - s.walls[0].y;
   out.reference_height = l0;
   const Real rho_pack = dem::packing_fraction(s) * s.material.density;
-  const Real modulus = affine_uniaxial_modulus(s);
+  const Real modulus = dem::affine_uniaxial_modulus(s);
   out.wave_speed_estimate = modulus > 0 ? std::sqrt(modulus / rho_pack) : 0;
   if (p.paper_rate) {
     out.lid_speed = p.lid_speed;

@@ -39,10 +39,6 @@ struct CycleSeries {
   nlohmann::json to_json() const;
 };
 
-/// Affine estimate of the uniaxial (yy) modulus of the contact network [Pa]:
-/// M = (1/V) sum_c (dF_n/d delta) (b_c . y)^2 (n_c . y)^2 with b the branch vector.
-Real affine_uniaxial_modulus(const dem::DemState& state);
-
 /// Compression: bottom fixed, top wall moves down then up then down; sigma_yy on the top wall
 /// (compressive positive), eps_yy = (l_y - l_y0)/l_y0 as the paper defines it (negative in
 /// compression), so d sigma / d eps < 0: negate the strain before analysis::fit_cycle, which wants

@@ -124,10 +124,32 @@ ContactCounts count_pair_contacts(const LiveState& live, const BeadMask& select)
   return out;
 }
 
+namespace {
+
+/// Calls f(i, j, d, length, overlap) for every touching pair of the stored pair list: d the
+/// minimum-image branch vector from j to i, length = |d|, overlap = r_i + r_j - |d| > 0.
+template <class F>
+void for_each_touching_pair(const DemState& s, F&& f) {
+  const Particles& p = s.particles;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    const Index i = s.pairs.i[k], j = s.pairs.j[k];
+    const Vec3 d = s.box.minimum_image(p.position[i] - p.position[j]);
+    const Real length = d.norm();
+    const Real overlap = p.radius[i] + p.radius[j] - length;
+    if (overlap > 0) f(i, j, d, length, overlap);
+  }
+}
+
+Real volume_between_walls(const DemState& s) {
+  return s.box.area() * (s.walls[1].y - s.walls[0].y);
+}
+
+}  // namespace
+
 Real packing_fraction(const DemState& s) {
   Real solid = 0;
   for (Real r : s.particles.radius) solid += 4.0 / 3.0 * std::numbers::pi * r * r * r;
-  return solid / (s.box.area() * (s.walls[1].y - s.walls[0].y));
+  return solid / volume_between_walls(s);
 }
 
 Real affine_p_wave_modulus(const DemState& s) {
@@ -135,19 +157,27 @@ Real affine_p_wave_modulus(const DemState& s) {
   const ContactConstants c = make_contact_constants(s.material);
   const bool friction = c.friction > 0;
   Real sum = 0;
-  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
-    const Index i = s.pairs.i[k], j = s.pairs.j[k];
-    const Vec3 d = s.box.minimum_image(p.position[i] - p.position[j]);
-    const Real length = d.norm();
-    const Real overlap = p.radius[i] + p.radius[j] - length;
-    if (!(overlap > 0)) continue;
+  for_each_touching_pair(s, [&](Index i, Index j, const Vec3& d, Real length, Real overlap) {
     const Real root = std::sqrt(effective_radius(p.radius[i], p.radius[j]) * overlap);
     const Real k_n = 2.0 * c.effective_youngs * root;  // d F_n / d delta
     const Real k_t = friction ? 8.0 * c.effective_shear * root : 0.0;
     const Real ny2 = d.y() * d.y() / (length * length);
     sum += length * length * (k_n * ny2 * ny2 + k_t * (ny2 - ny2 * ny2));
-  }
-  return sum / (s.box.area() * (s.walls[1].y - s.walls[0].y));
+  });
+  return sum / volume_between_walls(s);
+}
+
+Real affine_uniaxial_modulus(const DemState& s) {
+  const Particles& p = s.particles;
+  const ContactConstants c = make_contact_constants(s.material);
+  Real sum = 0;
+  for_each_touching_pair(s, [&](Index i, Index j, const Vec3& d, Real length, Real overlap) {
+    // Tangent Hertz stiffness dF/d delta = 2 Y* sqrt(R* delta); (b.y)^2 (n.y)^2 = d_y^4 / d^2.
+    const Real stiffness =
+        2 * c.effective_youngs * std::sqrt(effective_radius(p.radius[i], p.radius[j]) * overlap);
+    sum += stiffness * std::pow(d.y(), 4) / (length * length);
+  });
+  return sum / volume_between_walls(s);
 }
 
 WallStresses wall_stresses(const DemState& s) {

@@ -68,6 +68,11 @@ Real packing_fraction(const DemState& state);
 /// modulus, so this is an upper bound (a factor 1.5 to 3 in jammed packings).
 Real affine_p_wave_modulus(const DemState& state);
 
+/// The normal contacts' share of it, the affine uniaxial (yy) modulus [Pa]:
+/// M = (1/V) sum_c (dF_n/d delta) (b_c . y)^2 (n_c . y)^2 with b the branch vector; the cycles'
+/// transit-time rule takes its wave speed from it.
+Real affine_uniaxial_modulus(const DemState& state);
+
 /// Normal (compressive positive) and shear stress on each wall [Pa].
 struct WallStresses {
   Real normal[2];

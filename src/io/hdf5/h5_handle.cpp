@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <numeric>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -20,32 +21,22 @@ namespace {
 // of a big snapshot does not decompress (or checksum) far more than it asked for.
 constexpr std::size_t kChunkBytes = std::size_t(1) << 20;
 
+/// The HDF5 types of each element type the arrays use: as stored (little-endian, whatever the
+/// machine) and in memory, and their name for messages.
 template <class T>
 struct Element;
-template <>
-struct Element<double> {
-  static hid_t file() { return H5T_IEEE_F64LE; }
-  static hid_t memory() { return H5T_NATIVE_DOUBLE; }
-  static constexpr const char* name = "64-bit little-endian IEEE floats";
-};
-template <>
-struct Element<std::int32_t> {
-  static hid_t file() { return H5T_STD_I32LE; }
-  static hid_t memory() { return H5T_NATIVE_INT32; }
-  static constexpr const char* name = "32-bit little-endian signed integers";
-};
-template <>
-struct Element<std::int64_t> {
-  static hid_t file() { return H5T_STD_I64LE; }
-  static hid_t memory() { return H5T_NATIVE_INT64; }
-  static constexpr const char* name = "64-bit little-endian signed integers";
-};
-template <>
-struct Element<std::uint8_t> {
-  static hid_t file() { return H5T_STD_U8LE; }
-  static hid_t memory() { return H5T_NATIVE_UINT8; }
-  static constexpr const char* name = "8-bit unsigned integers";
-};
+#define GS_H5_ELEMENT(T, FILE_TYPE, MEMORY_TYPE, NAME) \
+  template <>                                          \
+  struct Element<T> {                                  \
+    static hid_t file() { return FILE_TYPE; }          \
+    static hid_t memory() { return MEMORY_TYPE; }      \
+    static constexpr const char* name = NAME;          \
+  };
+GS_H5_ELEMENT(double, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, "64-bit little-endian IEEE floats")
+GS_H5_ELEMENT(std::int32_t, H5T_STD_I32LE, H5T_NATIVE_INT32, "32-bit little-endian signed integers")
+GS_H5_ELEMENT(std::int64_t, H5T_STD_I64LE, H5T_NATIVE_INT64, "64-bit little-endian signed integers")
+GS_H5_ELEMENT(std::uint8_t, H5T_STD_U8LE, H5T_NATIVE_UINT8, "8-bit unsigned integers")
+#undef GS_H5_ELEMENT
 
 herr_t collect_error(unsigned, const H5E_error2_t* error, void* data) {
   auto* lines = static_cast<std::vector<std::string>*>(data);
@@ -249,16 +240,14 @@ void fail_plain(const Where& where, const std::string& what) {
   throw InputError(where.describe() + ": " + what);
 }
 
-Handle::Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) {
-  other.id_ = H5I_INVALID_HID;
-}
+Handle::Handle(Handle&& other) noexcept
+    : id_(std::exchange(other.id_, H5I_INVALID_HID)), closer_(other.closer_) {}
 
 Handle& Handle::operator=(Handle&& other) noexcept {
   if (this != &other) {
     reset();
-    id_ = other.id_;
+    id_ = std::exchange(other.id_, H5I_INVALID_HID);
     closer_ = other.closer_;
-    other.id_ = H5I_INVALID_HID;
   }
   return *this;
 }

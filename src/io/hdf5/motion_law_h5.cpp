@@ -3,7 +3,6 @@
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
-#include <type_traits>
 #include <variant>
 
 #include "core/error.hpp"
@@ -18,7 +17,7 @@ namespace {
 // Each law's stored members, in the variant's order; the group's attribute "type" names the
 // alternative (the scene format's names).
 template <class F>
-void fields(FixedLaw&, F&&) {}
+void fields(const FixedLaw&, F&&) {}
 GS_DESCRIBE(ConstantVelocityLaw, start, velocity, t0)
 GS_DESCRIBE(RampLaw, times, positions)
 GS_DESCRIBE(SineLaw, base, amplitude, omega, t0, phase)
@@ -94,10 +93,7 @@ MotionLaw read_alternative(const h5::Group& g, std::size_t index) {
 void write_motion_law(const h5::Group& parent, const std::string& name, const MotionLaw& law) {
   const h5::Group g = parent.create_group(name);
   h5::write_attribute(g, "type", kLawTypes[law.index()]);
-  // The writer only reads the members.
-  std::visit(
-      [&g](const auto& l) { fields(const_cast<std::decay_t<decltype(l)>&>(l), MemberWriter{g}); },
-      law);
+  std::visit([&g](const auto& l) { fields(l, MemberWriter{g}); }, law);
 }
 
 MotionLaw read_motion_law(const h5::Group& parent, const std::string& name) {

@@ -29,9 +29,7 @@ const char* to_string(NodeOutcome o) {
 }
 
 int RunReport::count(NodeOutcome o) const {
-  int n = 0;
-  for (const NodeReport& r : nodes) n += r.outcome == o;
-  return n;
+  return int(std::ranges::count(nodes, o, &NodeReport::outcome));
 }
 
 bool RunReport::complete() const {

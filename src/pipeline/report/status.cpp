@@ -22,9 +22,7 @@ const char* to_string(NodeState s) {
 }
 
 int CampaignStatus::count(NodeState s) const {
-  int n = 0;
-  for (const NodeStatus& x : nodes) n += x.state == s;
-  return n;
+  return int(std::ranges::count(nodes, s, &NodeStatus::state));
 }
 
 std::string describe_progress(const nlohmann::json& p) {

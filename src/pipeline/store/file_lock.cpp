@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstring>
 #include <thread>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -35,19 +36,16 @@ FileLock::~FileLock() {
 }
 
 FileLock::FileLock(FileLock&& o) noexcept
-    : fd_(o.fd_), locked_(o.locked_), path_(std::move(o.path_)) {
-  o.fd_ = -1;
-  o.locked_ = false;
-}
+    : fd_(std::exchange(o.fd_, -1)),
+      locked_(std::exchange(o.locked_, false)),
+      path_(std::move(o.path_)) {}
 
 FileLock& FileLock::operator=(FileLock&& o) noexcept {
   if (this != &o) {
     close();
-    fd_ = o.fd_;
-    locked_ = o.locked_;
+    fd_ = std::exchange(o.fd_, -1);
+    locked_ = std::exchange(o.locked_, false);
     path_ = std::move(o.path_);
-    o.fd_ = -1;
-    o.locked_ = false;
   }
   return *this;
 }
