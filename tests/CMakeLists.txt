@@ -18,7 +18,7 @@ function(grainsweep_add_test)
     DISCOVERY_TIMEOUT 120)
 endfunction()
 
-foreach(dir unit/analysis unit/dem unit/io unit/protocols unit/pipeline unit/cli validation)
+foreach(dir unit/core unit/analysis unit/dem unit/io unit/protocols unit/pipeline unit/cli validation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
