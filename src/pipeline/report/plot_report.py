@@ -124,6 +124,16 @@ def fmt_mu(mu):
     return "%g" % mu
 
 
+def where(r):
+    """The stress, sweep group and friction a table row belongs to, for the comparison table:
+    several groups may sweep one stress (the friction study, a strong-drive window)."""
+    return "%s (%s, mu_s = %s)" % (
+        kpa(num(r, "stress_Pa")),
+        r.get("sweep", "?"),
+        r.get("friction", "?"),
+    )
+
+
 class Unsupported(Exception):
     """The campaign lacks what the figure shows; the message says what and why."""
 
@@ -1167,7 +1177,7 @@ def comparison(ctx):
     soft = [r for r in ctx.rows("softening.csv") if r.get("mode_id") == "0"]
     if soft:
         onsets = [
-            "%s at %s" % (fmt(num(r, "onset")), kpa(num(r, "stress_Pa")))
+            "%s at %s" % (fmt(num(r, "onset")), where(r))
             for r in soft
             if "onset" in r
         ]
@@ -1226,7 +1236,7 @@ def comparison(ctx):
             parts.append(
                 "%s: rho_grain c^2 = %s, phi rho c^2 = %s Pa%s"
                 % (
-                    kpa(num(r, "stress_Pa")),
+                    where(r),
                     fmt(num(r, "modulus_grain_density_Pa")),
                     fmt(num(r, "modulus_packing_density_Pa")),
                     " against M = K + 4G/3 = %s Pa (%s)"

@@ -257,6 +257,7 @@ def main():
         c = 2 * HEIGHT[s] * w0 / (2 * math.pi)
         sound.append(
             {
+                "sweep": "main",
                 "seed": SEED,
                 "stress_Pa": s,
                 "friction": 0.22,

@@ -194,7 +194,7 @@ TEST(Report, SyntheticExportWithEveryColumnDrawsEveryFigure) {
             std::string::npos)
       << md;
   // A sound-speed table: rho c^2 is set beside M = K + 4G/3 of the same sample.
-  EXPECT_NE(md.find("700 kPa: "), std::string::npos) << md;
+  EXPECT_NE(md.find("700 kPa (main, mu_s = 0.22): "), std::string::npos) << md;
   EXPECT_NE(md.find("against M = "), std::string::npos) << md;
 }
 
