@@ -620,7 +620,7 @@ def fig4(ctx, plt, colors, cm):
                 "sweep",
                 "seed",
                 "friction",
-                "mode",
+                "mode_id",
                 "axis",
                 "stress_Pa",
                 "scaled_strain",
@@ -663,17 +663,20 @@ def fig4(ctx, plt, colors, cm):
         if len(sidecars) > 1:
             ax = axes[0][1]
             pts = sidecars[1]
+            # One line per stress and mode, as in (a): a line joining two modes would cross the
+            # gap between their branches.
             for s in distinct(pts.rows, "stress_Pa"):
-                rs = select(pts.rows, stress_Pa=s)
-                ax.plot(
-                    [num(r, "scaled_strain") for r in rs],
-                    [num(r, "scaled_omega_rad_s") for r in rs],
-                    "o-",
-                    ms=4,
-                    lw=0.7,
-                    color=palette.get(s, "k"),
-                    label=kpa(s),
-                )
+                for k, m in enumerate(distinct(select(pts.rows, stress_Pa=s), "mode_id")):
+                    rs = select(pts.rows, stress_Pa=s, mode_id=m)
+                    ax.plot(
+                        [num(r, "scaled_strain") for r in rs],
+                        [num(r, "scaled_omega_rad_s") for r in rs],
+                        markers[int(m) % len(markers)] + "-",
+                        ms=4,
+                        lw=0.7,
+                        color=palette.get(s, "k"),
+                        label=kpa(s) if k == 0 else None,
+                    )
             ax.set_xscale("log")
             ax.set_xlabel("scaled strain eps (sigma_ref/sigma)^(2/3)")
             ax.set_ylabel("scaled omega (sigma_ref/sigma)^(1/6) [rad/s]")

@@ -221,7 +221,7 @@ def main():
                     "sweep": "main",
                     "seed": SEED,
                     "friction": 0.22,
-                    "mode": 0,
+                    "mode_id": 0,
                     "axis": "local_strain",
                     "stress_Pa": s,
                     "scaled_strain": strain * 20 * (1e5 / s) ** (2 / 3),
