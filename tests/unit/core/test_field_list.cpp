@@ -57,7 +57,8 @@ TEST(FieldList, ALongListExpandsCompletely) {
   std::vector<std::pair<std::string, int>> seen;
   fields(w, [&](const char* name, int v) { seen.emplace_back(name, v); });
   ASSERT_EQ(seen.size(), 25u);
-  for (int k = 0; k < 25; ++k) EXPECT_EQ(seen[std::size_t(k)].second, k) << seen[std::size_t(k)].first;
+  for (int k = 0; k < 25; ++k)
+    EXPECT_EQ(seen[std::size_t(k)].second, k) << seen[std::size_t(k)].first;
   EXPECT_EQ(seen.front().first, "a0");
   EXPECT_EQ(seen.back().first, "c4");
 }
