@@ -5,8 +5,9 @@
 // cache keys) uses the member's own name as its key and cannot spell it two ways. A member
 // stored under another name, or through an adapter, is written out by hand beside the list.
 //
-// The expansion is the C++20 __VA_OPT__ recursion (each GS_FIELDS_EXPAND level rescans its
-// argument 4 times; four levels allow 256 members, far more than any record holds).
+// The expansion is the C++20 __VA_OPT__ recursion: GS_FIELDS_EXPAND rescans its argument 4 x 4 x 4
+// times, which expands lists of more than 80 members (the largest record here has 14); a longer
+// list fails to compile, so a list is never cut short silently.
 
 #include <concepts>
 #include <type_traits>
