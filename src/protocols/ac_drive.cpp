@@ -272,16 +272,15 @@ AcStepRecord drive_step(dem::Stepper& stepper, const AcStepParams& p, Real perio
   for (std::size_t k = first; k < r.time.size(); ++k) sum += r.top_y[k] - r.bottom_y[k];
   r.mean_height = r.time.size() > first ? sum / Real(r.time.size() - first) : 0;
   r.drive_strain = r.mean_height > 0 ? p.amplitude / r.mean_height : 0;
-  auto store = [](const WindowStress& w, Real& mean, Real& period_min, Real& period_max) {
-    mean = w.mean;
-    period_min = w.group_min;
-    period_max = w.group_max;
-  };
-  store(window_stress(r.bottom_stress, averaged, spp), r.bottom_mean_stress, r.bottom_period_min,
-        r.bottom_period_max);
-  store(window_stress(r.top_stress, averaged, spp), r.top_mean_stress, r.top_period_min,
-        r.top_period_max);
-  r.confined = std::abs(r.bottom_mean_stress - p.stress) <= p.confinement_tolerance * p.stress;
+  const WindowStress bottom = window_stress(r.bottom_stress, averaged, spp);
+  const WindowStress top = window_stress(r.top_stress, averaged, spp);
+  r.bottom_mean_stress = bottom.mean;
+  r.bottom_period_min = bottom.group_min;
+  r.bottom_period_max = bottom.group_max;
+  r.top_mean_stress = top.mean;
+  r.top_period_min = top.group_min;
+  r.top_period_max = top.group_max;
+  r.confined = std::abs(bottom.mean - p.stress) <= p.confinement_tolerance * p.stress;
   return r;
 }
 

@@ -50,12 +50,10 @@ struct MemberReader {
 };
 
 /// The stored state must be one the law's step can use: matching breakpoints, a ring of
-/// floor(period_steps) + 1 entries with its cursors inside it.
-void check(const h5::Group&, const FixedLaw&) {}
-void check(const h5::Group&, const ConstantVelocityLaw&) {}
-void check(const h5::Group&, const SineLaw&) {}
-void check(const h5::Group&, const TriangleLaw&) {}
-void check(const h5::Group&, const ServoLaw&) {}
+/// floor(period_steps) + 1 entries with its cursors inside it. A law of parameters only has
+/// nothing to check.
+template <class Law>
+void check(const h5::Group&, const Law&) {}
 void check(const h5::Group& g, const RampLaw& ramp) {
   if (ramp.positions.size() != ramp.times.size())
     h5::fail_plain(g.where(), msg("ramp: ", ramp.positions.size(), " positions for ",
@@ -101,9 +99,10 @@ MotionLaw read_motion_law(const h5::Group& parent, const std::string& name) {
   const std::string type = h5::read_string_attribute(g, "type");
   for (std::size_t k = 0; k < std::size(kLawTypes); ++k)
     if (type == kLawTypes[k]) return read_alternative(g, k);
-  h5::fail_plain(g.where(), msg("motion law type \"", type,
-                                "\" is unknown; expected fixed, constant_velocity, ramp, sine, "
-                                "triangle, servo or period_servo"));
+  std::string known = kLawTypes[0];
+  for (std::size_t k = 1; k < std::size(kLawTypes); ++k)
+    known += (k + 1 < std::size(kLawTypes) ? ", " : " or ") + std::string(kLawTypes[k]);
+  h5::fail_plain(g.where(), msg("motion law type \"", type, "\" is unknown; expected ", known));
 }
 
 }  // namespace gs::io
