@@ -27,14 +27,22 @@ inline HertzNormal hertz_normal(Real effective_youngs, Real effective_radius, Re
   return h;
 }
 
-/// The same from the contact's precomputed coefficient c = 4/3 Y* sqrt(R*) (mixing.hpp):
-/// k_n = c sqrt(delta). `sqrt_r_delta` then holds sqrt(delta), which the damping reuses.
-inline HertzNormal hertz_normal_from_coefficient(Real coefficient, Real overlap) {
-  HertzNormal h;
-  h.sqrt_r_delta = std::sqrt(overlap);
-  h.stiffness = coefficient * h.sqrt_r_delta;
-  h.force = h.stiffness * overlap;
-  return h;
+/// The term as the contact law evaluates it (contact_law.hpp), on the lanes of a lane set L,
+/// from the contact's precomputed coefficient c = 4/3 Y* sqrt(R*) (mixing.hpp): k_n = c
+/// sqrt(delta). `sqrt_delta` is kept for the damping, which reuses it.
+template <class L>
+struct HertzTerm {
+  typename L::V sqrt_delta;  ///< sqrt(delta) [m^(1/2)]
+  typename L::V stiffness;   ///< k_n [N/m]
+  typename L::V force;       ///< k_n delta [N]
+};
+
+template <class L>
+[[gnu::always_inline]] inline HertzTerm<L> hertz_term(typename L::V coefficient,
+                                                      typename L::V overlap) {
+  const typename L::V sqrt_delta = L::sqrt(overlap);
+  const typename L::V stiffness = coefficient * sqrt_delta;
+  return {sqrt_delta, stiffness, stiffness * overlap};
 }
 
 /// Elastic energy stored in a Hertz contact: U = 8/15 Y* sqrt(R*) delta^(5/2) = 2/5 k_n delta^2.

@@ -12,19 +12,23 @@
 // reference does not use. The torque has no elastic part: at rest it chatters (sign flips every
 // step).
 
-#include <cmath>
-
-#include "core/types.hpp"
+#include "dem/contact/lane_vector.hpp"
 
 namespace gs::dem {
 
-inline Vec3 rolling_torque(const Vec3& relative_spin, const Vec3& n, Real rolling_friction,
-                           Real elastic_normal_force, Real lever) {
-  const Real spin = relative_spin.norm();
-  if (!(spin > 0)) return Vec3::Zero();
-  Vec3 t = (rolling_friction * elastic_normal_force * lever / spin) * relative_spin;
-  t -= t.dot(n) * n;
-  return t;
+/// The torque T_r on L's lanes (on i: -T_r, on j: +T_r); an exact zero where the relative spin is
+/// zero.
+template <class L>
+[[gnu::always_inline]] inline V3<typename L::V> rolling_torque(
+    const V3<typename L::V>& relative_spin, const V3<typename L::V>& n,
+    typename L::V rolling_friction, typename L::V elastic_normal_force, typename L::V lever) {
+  using V = typename L::V;
+  const V spin = L::sqrt(dot3(relative_spin, relative_spin));
+  const typename L::Mask spinning = L::greater(spin, L::zero());
+  const V s = (rolling_friction * elastic_normal_force) * lever / spin;
+  V3<V> t = scale3(s, relative_spin);
+  t = sub3(t, scale3(dot3(t, n), n));
+  return {L::keep(spinning, t.x), L::keep(spinning, t.y), L::keep(spinning, t.z)};
 }
 
 }  // namespace gs::dem

@@ -19,4 +19,13 @@ inline Real damping_coefficient(Real damping_factor, Real stiffness_s, Real effe
   return damping_factor * std::sqrt(stiffness_s * effective_mass);
 }
 
+/// gamma_n on the lanes of L from the contact's coefficient c_d = -2 sqrt(5/6) beta sqrt(2 Y*
+/// sqrt(R*) m*) (mixing.hpp) and sqrt(delta): gamma_n = c_d delta^(1/4). gamma_t is
+/// sqrt(4 G*/Y*) gamma_n (S_t / S_n = 4 G*/Y*).
+template <class L>
+[[gnu::always_inline]] inline typename L::V normal_damping(typename L::V coefficient,
+                                                           typename L::V sqrt_delta) {
+  return coefficient * L::sqrt(sqrt_delta);
+}
+
 }  // namespace gs::dem

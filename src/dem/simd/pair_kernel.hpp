@@ -9,9 +9,9 @@
 //  * pair_range_avx512 (pair_kernel_avx512.hpp): eight candidates wide, where the CPU has
 //    AVX-512 (see simd_level.hpp).
 //
-// All three give the same bits (tests/unit/dem/test_pair_kernel.cpp). A wall contact goes through
-// evaluate_contact (dem/contact/contact_model.hpp), the law composed from the term kernels on
-// Eigen vectors; the same test checks that this pass agrees with it to rounding.
+// All three give the same bits (tests/unit/dem/test_pair_kernel.cpp). The law is
+// dem/contact/contact_law.hpp; a wall contact evaluates it on the one-lane set (evaluate_contact,
+// dem/contact/contact_model.hpp), which the same test checks this pass against.
 //
 // Per candidate t of pair (i, j) both evaluate, with d = x_i - x_j + image offset,
 //   touching iff not (|d|^2 >= (r_i + r_j)^2);  otherwise every result is +0, xi = 0, open.

@@ -14,23 +14,26 @@ struct KindInfo {
 };
 
 // A stage's version changes whenever its results change for the same parameters, so that results
-// cached or checkpointed by older code are recomputed rather than continued. DEM stages at
-// version 3: the set-up evaluation uses the history as given (no v_t dt increment) and leaves a
-// servo wall's velocity to its first step, and the bead-wall rolling torque uses the lever R
-// (ARCHITECTURE.md, "Scenes in and out"): every trajectory differs from its first step. Sweep at
-// version 4: besides, the bottom wall holds the drive-period mean stress (PeriodServoLaw) and
-// every step records its confinement. Peaks at version 3: every peak carries the 1σ of its
-// height. Sample file at version 2: a scene's beads are sorted by cell as they enter (a
-// checkpoint's are not), so that a sweep of a scene runs at the speed of a prepared sample; the
-// bead order changes the order of the force sums, and so the bits.
+// cached or checkpointed by older code are recomputed rather than continued. The DEM stages that
+// step (preparation, compression, shear at 4, sweep at 6): the set-up evaluation uses the history
+// as given (no v_t dt increment) and leaves a servo wall's velocity to its first step; the
+// bead-wall rolling torque uses the lever R (ARCHITECTURE.md, "Scenes in and out"); and a wall
+// contact evaluates the one contact law of the bead pairs (dem/contact/contact_law.hpp), whose
+// products and sums are fused into FMAs differently from the Eigen form it replaced, so a wall's
+// force differs in its last bits and every trajectory from its first wall contact. The sweep
+// besides: the bottom wall holds the drive-period mean stress (PeriodServoLaw) and every step
+// records its confinement. Peaks at version 3: every peak carries the 1σ of its height. Sample
+// file at version 2: a scene's beads are sorted by cell as they enter (a checkpoint's are not),
+// so that a sweep of a scene runs at the speed of a prepared sample; the bead order changes the
+// order of the force sums, and so the bits.
 constexpr KindInfo kKinds[] = {
     {StageKind::packing, "packing", 3, true},
-    {StageKind::preparation, "preparation", 3, true},
-    {StageKind::compression, "compression", 3, true},
-    {StageKind::shear, "shear", 3, true},
+    {StageKind::preparation, "preparation", 4, true},
+    {StageKind::compression, "compression", 4, true},
+    {StageKind::shear, "shear", 4, true},
     {StageKind::moduli, "moduli", 3, false},
     {StageKind::moduli_vs_stress, "moduli_vs_stress", 3, false},
-    {StageKind::sweep, "sweep", 5, true},
+    {StageKind::sweep, "sweep", 6, true},
     {StageKind::spectrum, "spectrum", 2, false},
     {StageKind::peaks, "peaks", 3, false},
     {StageKind::mode_tracking, "mode_tracking", 1, false},

@@ -1,4 +1,6 @@
 // The contact term kernels of src/dem/contact against their formulas, evaluated independently.
+// The kernels are written over lane sets (one source for every width); they are checked here on
+// one lane (ScalarLanes), through Eigen adapters.
 
 #include <gtest/gtest.h>
 
@@ -12,9 +14,41 @@
 #include "dem/contact/tangential_history.hpp"
 #include "dem/contact/viscoelastic_damping.hpp"
 #include "dem/material.hpp"
+#include "dem/simd/lanes_scalar.hpp"
 
 namespace gs::dem {
 namespace {
+
+using L = ScalarLanes;
+using V = L::V;
+
+V3<V> lanes(const Vec3& a) {
+  return {L::set1(a.x()), L::set1(a.y()), L::set1(a.z())};
+}
+Vec3 vec(const V3<V>& a) {
+  return Vec3(a.x[0], a.y[0], a.z[0]);
+}
+
+struct Tangential {
+  Vec3 force;
+  bool slipping;
+};
+
+template <bool Damping>
+Tangential tangential(Vec3& xi, const Vec3& v_t_rel, const Vec3& n, Real dt, Real k_t, Real gamma_t,
+                      Real friction, Real normal_force) {
+  V3<V> history = lanes(xi);
+  L::Mask slipping;
+  const V3<V> f = tangential_history<L, Damping>(history, lanes(v_t_rel), lanes(n), L::set1(dt),
+                                                 L::set1(k_t), L::set1(gamma_t), L::set1(friction),
+                                                 L::set1(normal_force), L::all(), slipping);
+  xi = vec(history);
+  return {vec(f), L::bits(slipping) != 0};
+}
+
+Vec3 rolling(const Vec3& w, const Vec3& n, Real mu_r, Real f_n, Real lever) {
+  return vec(rolling_torque<L>(lanes(w), lanes(n), L::set1(mu_r), L::set1(f_n), L::set1(lever)));
+}
 
 TEST(HertzNormal, ForceStiffnessAndEnergyFollowTheFormula) {
   const double y = 3.4666e10, r = 1.5e-4;
@@ -27,6 +61,11 @@ TEST(HertzNormal, ForceStiffnessAndEnergyFollowTheFormula) {
     // U = integral of F dd = 8/15 Y* sqrt(R) d^(5/2)
     const double u = 8.0 / 15.0 * y * std::sqrt(r) * std::pow(d, 2.5);
     EXPECT_NEAR(hertz_energy(y, r, d), u, 1e-14 * u);
+    // The law's form, from the contact's coefficient 4/3 Y* sqrt(R*).
+    const HertzTerm<L> term = hertz_term<L>(L::set1(4.0 / 3.0 * y * std::sqrt(r)), L::set1(d));
+    EXPECT_NEAR(term.force[0], f, 1e-14 * f);
+    EXPECT_NEAR(term.stiffness[0], f / d, 1e-14 * f / d);
+    EXPECT_EQ(term.sqrt_delta[0], std::sqrt(d));
   }
 }
 
@@ -72,8 +111,8 @@ TEST(TangentialHistory, ProjectsOntoTheTangentPlaneWithoutRescaling) {
   Vec3 xi(2e-7, 5e-8, -1e-7);  // has a normal part left from a previous normal
   const Vec3 v(0.01, 0.02, 0.0);
   const double dt = 1e-6, k_t = 1e5;
-  const TangentialResult r =
-      tangential_history<false>(xi, v, n, dt, k_t, 0.0, /*friction=*/10.0, /*normal_force=*/1.0);
+  const Tangential r =
+      tangential<false>(xi, v, n, dt, k_t, 0.0, /*friction=*/10.0, /*normal_force=*/1.0);
   // xi + v dt = (2.1e-7, 7e-8, -1e-7); projection drops y only.
   EXPECT_DOUBLE_EQ(xi.x(), 2e-7 + 1e-8);
   EXPECT_EQ(xi.y(), 0.0);
@@ -87,7 +126,7 @@ TEST(TangentialHistory, SticksWithViscousTermBelowTheCoulombLimit) {
   Vec3 xi(1e-8, 0, 0);
   const Vec3 v(0.001, -0.002, 0);
   const double dt = 1e-7, k_t = 2e5, gamma_t = 3e-3;
-  const TangentialResult r = tangential_history<true>(xi, v, n, dt, k_t, gamma_t, 0.5, 1.0);
+  const Tangential r = tangential<true>(xi, v, n, dt, k_t, gamma_t, 0.5, 1.0);
   const Vec3 xi_expected = Vec3(1e-8, 0, 0) + v * dt;
   EXPECT_LT((xi - xi_expected).norm(), 1e-22);
   EXPECT_FALSE(r.slipping);
@@ -98,8 +137,7 @@ TEST(TangentialHistory, TruncatesToCoulombAndResetsTheSpring) {
   const Vec3 n(1, 0, 0);
   Vec3 xi(0, 3e-6, 4e-6);                        // |k_t xi| = 1 N
   const double k_t = 2e5, mu = 0.2, f_n = -2.0;  // |F_n| counts, whatever its sign: limit 0.4 N
-  const TangentialResult r =
-      tangential_history<true>(xi, Vec3::Zero(), n, 1e-7, k_t, /*gamma_t=*/1.0, mu, f_n);
+  const Tangential r = tangential<true>(xi, Vec3::Zero(), n, 1e-7, k_t, /*gamma_t=*/1.0, mu, f_n);
   EXPECT_TRUE(r.slipping);
   EXPECT_NEAR(r.force.norm(), 0.4, 1e-15);
   // Direction kept, no viscous term, spring set to match the truncated force.
@@ -111,7 +149,7 @@ TEST(RollingTorque, OpposesTheRollingSpinWithTheCdtMagnitude) {
   const Vec3 n(0, 1, 0);
   const double mu_r = 0.01, f_n = 2.0, lever = 1.5e-4;
   const Vec3 w(3.0, 0, -4.0);  // perpendicular to n: pure rolling
-  const Vec3 t = rolling_torque(w, n, mu_r, f_n, lever);
+  const Vec3 t = rolling(w, n, mu_r, f_n, lever);
   EXPECT_NEAR(t.norm(), mu_r * f_n * lever, 1e-18);
   EXPECT_LT((t.normalized() - w.normalized()).norm(), 1e-15);  // T_r || w; bead i gets -T_r
 }
@@ -119,13 +157,16 @@ TEST(RollingTorque, OpposesTheRollingSpinWithTheCdtMagnitude) {
 TEST(RollingTorque, RemovesTheTwistingPart) {
   const Vec3 n(0, 0, 1);
   const double mu_r = 0.1, f_n = 1.0, lever = 1.0;
-  EXPECT_EQ(rolling_torque(Vec3(0, 0, 5.0), n, mu_r, f_n, lever), Vec3::Zero());
+  // Pure twist: nothing is left but the rounding of T_r (a build that fuses T_r's product into
+  // the projection's subtraction keeps the product's rounding error, ~1e-17 of mu_r F_n lever).
+  const Real scale = mu_r * f_n * lever;
+  EXPECT_LT(rolling(Vec3(0, 0, 5.0), n, mu_r, f_n, lever).norm(), 1e-15 * scale);
   // Mixed spin: the torque is normalised by the full |w| and then loses its normal part.
-  const Vec3 t = rolling_torque(Vec3(3.0, 0, 4.0), n, mu_r, f_n, lever);
-  EXPECT_EQ(t.z(), 0.0);
+  const Vec3 t = rolling(Vec3(3.0, 0, 4.0), n, mu_r, f_n, lever);
+  EXPECT_LT(std::abs(t.z()), 1e-15 * scale);
   EXPECT_NEAR(t.x(), mu_r * f_n * lever * 3.0 / 5.0, 1e-16);
   EXPECT_EQ(t.y(), 0.0);
-  EXPECT_EQ(rolling_torque(Vec3::Zero(), n, mu_r, f_n, lever), Vec3::Zero());
+  EXPECT_EQ(rolling(Vec3::Zero(), n, mu_r, f_n, lever), Vec3::Zero());
 }
 
 TEST(ContactModel, SignsOfForceAndTorquesOnBothBeads) {

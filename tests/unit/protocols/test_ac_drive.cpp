@@ -182,6 +182,8 @@ TEST(AcDrive, LayerContactStatisticsEqualIndependentRecount) {
   p.periods = 4;
   p.averaging_periods = 2;
   p.samples_per_period = 10;
+  // One drive whatever its confinement: a repeated drive tags its layer again, at its own start.
+  p.boundary.repeat_unconfined = 0;
   StageContext ctx;
   ctx.threads = 2;
   // Tag the layer as the protocol does, at the step's start.
