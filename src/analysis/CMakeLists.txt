@@ -3,7 +3,6 @@
 # parameter changes (tests/unit/analysis/test_dependencies.cpp checks this).
 add_library(grainsweep_analysis STATIC
   checks.cpp
-  table.cpp
   detrend.cpp
   sine_fit.cpp
   local_strain.cpp

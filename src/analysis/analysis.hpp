@@ -16,4 +16,4 @@
 #include "analysis/sound_speed.hpp"
 #include "analysis/spectrum.hpp"
 #include "analysis/student_t.hpp"
-#include "analysis/table.hpp"
+#include "core/column_table.hpp"

@@ -1,7 +1,8 @@
 #pragma once
-// Every result as a Table of named double columns, the form the io layer writes to HDF5 (this
-// library writes no HDF5 itself). Scalar results become one-row tables; enums and flags become
-// 0/1/2 codes documented per function; empty optionals become NaN.
+// Every result as a ColumnTable (core/column_table.hpp) of named double columns with their units,
+// the form the io layer writes to HDF5 (this library writes no HDF5 itself). Scalar results become
+// one-row tables; enums and flags become 0/1/2 codes documented per function; empty optionals
+// become NaN.
 
 #include "analysis/fields.hpp"
 #include "analysis/hertz_scaling.hpp"
@@ -14,7 +15,7 @@
 #include "analysis/softening.hpp"
 #include "analysis/sound_speed.hpp"
 #include "analysis/spectrum.hpp"
-#include "analysis/table.hpp"
+#include "core/column_table.hpp"
 
 namespace gs::analysis {
 
@@ -24,24 +25,24 @@ namespace gs::analysis {
 /// 1 uniaxial_strain; SoundSpeed::density_kind: 0 grain, 1 packing), an empty optional as NaN, a
 /// SineFit's harmonics k >= 1 as columns amplitude_k, phase_k.
 template <ScalarResult T>
-Table to_table(const T& result);
+ColumnTable to_table(const T& result);
 
 /// One row per slab: y, mean_height, amplitude, phase, signed_amplitude.
-Table to_table(const ModeShape& m);
+ColumnTable to_table(const ModeShape& m);
 /// One row per frequency; optional columns only if present.
-Table to_table(const Spectrum& s);
+ColumnTable to_table(const Spectrum& s);
 /// One row per peak; half_power_width and q_factor NaN when unresolved; refined and
 /// window_clipped as 0/1.
-Table to_table(const PeakSearch& s);
+ColumnTable to_table(const PeakSearch& s);
 /// Long format, one row per (mode, step): mode_id, step, drive_strain, omega, peak_height,
 /// fate (0 continuing, 1 merged, 2 vanished), merged_into (−1 if none), end_step (−1 if none).
-Table to_table(const ModeTracking& t);
+ColumnTable to_table(const ModeTracking& t);
 /// One row: onset (NaN if none), plateau_omega, threshold_omega, bracket_index (−1 if none).
-Table to_table(const SofteningOnset& s);
+ColumnTable to_table(const SofteningOnset& s);
 /// The master curve: master_strain, master_omega, master_count; the scalar collapse numbers are
 /// in collapse_summary_table.
-Table to_table(const HertzCollapse& h);
+ColumnTable to_table(const HertzCollapse& h);
 /// One row: spread_scaled, spread_unscaled, quality (NaN when empty), overlap point counts.
-Table collapse_summary_table(const HertzCollapse& h);
+ColumnTable collapse_summary_table(const HertzCollapse& h);
 
 }  // namespace gs::analysis

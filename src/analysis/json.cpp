@@ -70,13 +70,6 @@ template void to_json(json&, const PowerLawFit&);
 template void to_json(json&, const SoundSpeed&);
 template void to_json(json&, const Peak&);
 
-void to_json(json& j, const Table& t) {
-  j = json::array();
-  for (std::size_t c = 0; c < t.cols(); ++c) {
-    j.push_back({{"name", t.names()[c]}, {"values", nums(t.column(c))}});
-  }
-}
-
 void to_json(json& j, const ModeShape& m) {
   j = {{"omega", num(m.omega)}};
   columns(m, ColumnWriter{j});

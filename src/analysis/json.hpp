@@ -16,7 +16,6 @@
 #include "analysis/softening.hpp"
 #include "analysis/sound_speed.hpp"
 #include "analysis/spectrum.hpp"
-#include "analysis/table.hpp"
 
 namespace gs::analysis {
 
@@ -24,7 +23,6 @@ namespace gs::analysis {
 template <ScalarResult T>
 void to_json(nlohmann::json& j, const T& result);
 
-void to_json(nlohmann::json& j, const Table& t);
 void to_json(nlohmann::json& j, const ModeShape& m);
 void to_json(nlohmann::json& j, const Spectrum& s);
 void to_json(nlohmann::json& j, const PeakSearch& s);

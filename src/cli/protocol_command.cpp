@@ -269,27 +269,26 @@ int sweep(const SweepOptions& o) {
   const pipeline::CacheStore store(o.common.cache);
   const pipeline::Artifact spectrum = pipeline::load_entry_artifact(
       store, only_node(w.campaign, pipeline::StageKind::spectrum).key);
-  const io::ColumnTable& t = spectrum.table("spectrum");
+  const ColumnTable& t = spectrum.table("spectrum");
   std::printf("%12s %14s %14s %10s %10s\n", "omega_rad_s", "eps_local", "eps_drive", "<Z_c>",
               "<SCR>");
-  const std::vector<double>& omega = pipeline::column(t, "omega");
+  const std::vector<double>& omega = t.column("omega");
   for (std::size_t k = 0; k < omega.size(); ++k)
-    std::printf("%12.5e %14.6e %14.6e %10.4f %10.5f\n", omega[k],
-                pipeline::column(t, "local_strain")[k], pipeline::column(t, "drive_strain")[k],
-                pipeline::column(t, "coordination")[k], pipeline::column(t, "slipping_ratio")[k]);
+    std::printf("%12.5e %14.6e %14.6e %10.4f %10.5f\n", omega[k], t.column("local_strain")[k],
+                t.column("drive_strain")[k], t.column("coordination")[k],
+                t.column("slipping_ratio")[k]);
   const pipeline::Artifact peaks =
       pipeline::load_entry_artifact(store, only_node(w.campaign, pipeline::StageKind::peaks).key);
   if (!peaks.summary.value("available", false)) {
     std::printf("no peak search: %s\n", peaks.summary.value("reason", std::string("?")).c_str());
   } else {
-    const io::ColumnTable& p = peaks.table("peaks");
-    const std::vector<double>& at = pipeline::column(p, "omega");
+    const ColumnTable& p = peaks.table("peaks");
+    const std::vector<double>& at = p.column("omega");
     if (at.empty())
       std::printf("no peak: %s\n", peaks.summary.value("no_peak_reason", std::string()).c_str());
     for (std::size_t k = 0; k < at.size(); ++k)
       std::printf("peak at omega = %.5e +- %.2e rad/s, eps_local = %.4e, Q = %.4g\n", at[k],
-                  pipeline::column(p, "omega_uncertainty")[k], pipeline::column(p, "height")[k],
-                  pipeline::column(p, "q_factor")[k]);
+                  p.column("omega_uncertainty")[k], p.column("height")[k], p.column("q_factor")[k]);
   }
   print_then_hint(file, o.common);
   return 0;

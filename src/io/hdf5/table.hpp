@@ -7,15 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "core/column_table.hpp"
 #include "io/hdf5/h5_handle.hpp"
 
 namespace gs::io {
-
-struct ColumnTable {
-  std::vector<std::string> names;
-  std::vector<std::string> units;  ///< one per column
-  std::vector<std::vector<double>> columns;
-};
 
 /// Creates group `name` under `parent` holding the table. `units` is empty (no units stated) or
 /// one per column. Throws InputError for mismatched sizes, unequal column lengths, duplicate

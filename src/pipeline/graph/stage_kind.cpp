@@ -22,7 +22,9 @@ struct KindInfo {
 // products and sums are fused into FMAs differently from the Eigen form it replaced, so a wall's
 // force differs in its last bits and every trajectory from its first wall contact. The sweep
 // besides: the bottom wall holds the drive-period mean stress (PeriodServoLaw) and every step
-// records its confinement. Peaks at version 3: every peak carries the 1σ of its height. Sample
+// records its confinement. Peaks at version 4: every peak carries the 1σ of its height, and (as
+// the moduli at 4, the spectrum at 3 and the mode tracking at 2) its table stores the units of
+// its dimensional columns, which the export reads into the CSV headers. Sample
 // file at version 2: a scene's beads are sorted by cell as they enter (a checkpoint's are not),
 // so that a sweep of a scene runs at the speed of a prepared sample; the bead order changes the
 // order of the force sums, and so the bits.
@@ -31,12 +33,12 @@ constexpr KindInfo kKinds[] = {
     {StageKind::preparation, "preparation", 4, true},
     {StageKind::compression, "compression", 4, true},
     {StageKind::shear, "shear", 4, true},
-    {StageKind::moduli, "moduli", 3, false},
+    {StageKind::moduli, "moduli", 4, false},
     {StageKind::moduli_vs_stress, "moduli_vs_stress", 3, false},
     {StageKind::sweep, "sweep", 6, true},
-    {StageKind::spectrum, "spectrum", 2, false},
-    {StageKind::peaks, "peaks", 3, false},
-    {StageKind::mode_tracking, "mode_tracking", 1, false},
+    {StageKind::spectrum, "spectrum", 3, false},
+    {StageKind::peaks, "peaks", 4, false},
+    {StageKind::mode_tracking, "mode_tracking", 2, false},
     {StageKind::hertz_collapse, "hertz_collapse", 1, false},
     {StageKind::layer_stats, "layer_stats", 2, false},
     {StageKind::mode_shapes, "mode_shapes", 1, false},

@@ -55,7 +55,7 @@ SweepCost cost_of(const Campaign& c, const CacheStore& store, std::size_t sweep_
     out.wall_seconds = j.at("wall_seconds");
   } else {
     // A sweep stored before its artifact carried its cost: every step it drove is in its table.
-    const auto& dem = column(a.table("steps"), "dem_steps");
+    const auto& dem = a.table("steps").column("dem_steps");
     out.executed_steps = out.spectrum_steps = std::int64_t(dem.size());
     for (double d : dem) out.dem_steps += std::int64_t(d);
     const double dt = load_entry_state(store, c.nodes[sweep_node].key).settings.dt;
@@ -86,20 +86,20 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
   const Artifact pk = entry_artifact(c, store, peaks_node);
   r.drive_strain = spec.summary.value("drive_strain", kNaN);
   if (!pk.has_table("peaks")) return r;
-  const io::ColumnTable& s = spec.table("spectrum");
-  const auto& so = column(s, "omega");
-  const auto& sz = column(s, "coordination");
-  const auto& sr = column(s, "slipping_ratio");
-  const io::ColumnTable& t = pk.table("peaks");
-  const auto& om = column(t, "omega");
+  const ColumnTable& s = spec.table("spectrum");
+  const auto& so = s.column("omega");
+  const auto& sz = s.column("coordination");
+  const auto& sr = s.column("slipping_ratio");
+  const ColumnTable& t = pk.table("peaks");
+  const auto& om = t.column("omega");
   for (std::size_t k = 0; k < om.size(); ++k) {
     SweepMeasurement m;
     m.omega = om[k];
-    m.omega_uncertainty = column(t, "omega_uncertainty")[k];
-    m.local_strain = column(t, "height")[k];
-    m.local_strain_uncertainty = column(t, "height_uncertainty")[k];
-    m.q_factor = column(t, "q_factor")[k];
-    m.refined = column(t, "refined")[k] != 0;
+    m.omega_uncertainty = t.column("omega_uncertainty")[k];
+    m.local_strain = t.column("height")[k];
+    m.local_strain_uncertainty = t.column("height_uncertainty")[k];
+    m.q_factor = t.column("q_factor")[k];
+    m.refined = t.column("refined")[k] != 0;
     std::size_t best = 0;
     for (std::size_t j = 1; j < so.size(); ++j)
       if (std::abs(so[j] - m.omega) < std::abs(so[best] - m.omega)) best = j;

@@ -185,9 +185,9 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
       peaks(plus(step, {"drive_strain", "peak"})), modes(plus(group, {"amplitude_m"})),
       softening(group), collapse(plus(branch, {"note"})), collapse_points(branch),
       layer(plus(group, {"mode"}));
-  std::map<std::string, LongTable> spectra;            // file stem -> the sweep's rows of steps
-  std::map<std::string, LongTable> other_tables;       // "<kind>_<table>.csv" of further node kinds
-  std::map<std::size_t, io::ColumnTable> sweep_steps;  // sweep node -> its per-step scalars
+  std::map<std::string, LongTable> spectra;        // file stem -> the sweep's rows of steps
+  std::map<std::string, LongTable> other_tables;   // "<kind>_<table>.csv" of further node kinds
+  std::map<std::size_t, ColumnTable> sweep_steps;  // sweep node -> its per-step scalars
   Json summary = {
       {"workflow", workflow.name}, {"nodes", campaign.nodes.size()}, {"missing", report.missing}};
   Json sweeps = Json::object(), power_law_summary = Json::object(), collapses = Json::object();
@@ -222,8 +222,8 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
       case StageKind::compression:
       case StageKind::shear: {
         const Artifact a = load_entry_artifact(store, n.key);
-        append_table_rows(cycles, with(at, "test", to_string(n.kind)), "cycle", a.table("cycle"),
-                          {}, "cycle_");
+        append_table_rows(cycles, with(at, "test", to_string(n.kind)), a.table("cycle"), {},
+                          "cycle_");
         break;
       }
       case StageKind::moduli: {
@@ -234,9 +234,9 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         }
         // The shear reading the workflow did not choose (docs/analysis.md), beside the chosen one.
         Row lead = with(at, "note", "ok");
-        const io::ColumnTable* other = a.has_table("moduli_other_shear_reading")
-                                           ? &a.table("moduli_other_shear_reading")
-                                           : nullptr;
+        const ColumnTable* other = a.has_table("moduli_other_shear_reading")
+                                       ? &a.table("moduli_other_shear_reading")
+                                       : nullptr;
         for (const char* name : {"bulk", "shear_modulus"}) {
           double value = std::numeric_limits<double>::quiet_NaN();
           for (std::size_t k = 0; other && k < other->names.size(); ++k)
@@ -244,7 +244,7 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
               value = other->columns[k].front();
           lead = with(lead, std::string(name) + "_other_shear_reading_Pa", c(value));
         }
-        append_table_rows(moduli, lead, "moduli", a.table("moduli"));
+        append_table_rows(moduli, lead, a.table("moduli"));
         break;
       }
       case StageKind::moduli_vs_stress: {
@@ -254,7 +254,7 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         for (const auto& [quantity, fit] : fits.items()) {
           const Row row = with(at, "quantity", c(quantity));
           if (a.has_table("power_law_" + quantity))
-            append_table_rows(power_laws, with(row, "note", "ok"), "power_law",
+            append_table_rows(power_laws, with(row, "note", "ok"),
                               a.table("power_law_" + quantity));
           else
             power_laws.add(with(row, "note", c(fit.value("reason", ""))));
@@ -286,18 +286,18 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         // One row per AC step: the spectrum's measured values, then the step's own record
         // (mean height, layer mass, ... and whatever else the sweep stores per step).
         const Artifact a = load_entry_artifact(store, n.key);
-        const io::ColumnTable& t = a.table("spectrum");
+        const ColumnTable& t = a.table("spectrum");
         const auto sweep = sweep_steps.find(n.inputs.at(0));
         LongTable& per_sweep = spectra.try_emplace(file_stem(n.label), step).first->second;
-        const auto& omega = column(t, "omega");
+        const auto& omega = t.column("omega");
         for (std::size_t r = 0; r < omega.size(); ++r) {
           Row row = at;
-          append_cells(row, "spectrum", t, r);
+          append_cells(row, t, r);
           if (sweep != sweep_steps.end()) {
-            const auto& step_omega = column(sweep->second, "omega");
+            const auto& step_omega = sweep->second.column("omega");
             const auto s = std::find(step_omega.begin(), step_omega.end(), omega[r]);
             if (s != step_omega.end())
-              append_cells(row, "sweep_steps", sweep->second, std::size_t(s - step_omega.begin()),
+              append_cells(row, sweep->second, std::size_t(s - step_omega.begin()),
                            {"amplitude", "first_row", "rows"});
           }
           steps.add(row);
@@ -308,11 +308,11 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
       case StageKind::peaks: {
         const Artifact a = load_entry_artifact(store, n.key);
         if (!a.has_table("peaks")) break;
-        const io::ColumnTable& t = a.table("peaks");
+        const ColumnTable& t = a.table("peaks");
         const Row row = with(at, "drive_strain", json_cell(a.summary.at("drive_strain")));
-        for (std::size_t r = 0; r < column(t, "omega").size(); ++r) {
+        for (std::size_t r = 0; r < t.column("omega").size(); ++r) {
           Row p = with(row, "peak", std::to_string(r));
-          append_cells(p, "peaks", t, r);
+          append_cells(p, t, r);
           peaks.add(p);
         }
         break;
@@ -320,17 +320,17 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
       case StageKind::mode_tracking: {
         const Artifact a = load_entry_artifact(store, n.key);
         if (!a.has_table("modes")) break;
-        const io::ColumnTable& t = a.table("modes");
+        const ColumnTable& t = a.table("modes");
         const auto amplitudes = a.summary.at("amplitudes").get<std::vector<double>>();
-        const auto& step = column(t, "step");
+        const auto& step = t.column("step");
         for (std::size_t r = 0; r < step.size(); ++r) {
           const auto s = std::size_t(step[r]);
           Row row =
               with(at, "amplitude_m", c(s < amplitudes.size() ? amplitudes[s] : std::nan("")));
-          append_cells(row, "modes", t, r);
+          append_cells(row, t, r);
           modes.add(row);
         }
-        append_table_rows(softening, at, "softening", a.table("softening"));
+        append_table_rows(softening, at, a.table("softening"));
         break;
       }
       case StageKind::hertz_collapse: {
@@ -342,23 +342,23 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
           break;
         }
         // One row per branch: a tracked mode collapsed over the stresses.
-        const io::ColumnTable& t = a.table("collapse");
-        append_table_rows(collapse, with(row, "note", "ok"), "collapse", t);
+        const ColumnTable& t = a.table("collapse");
+        append_table_rows(collapse, with(row, "note", "ok"), t);
         Json branches = Json::array();
-        for (std::size_t r = 0; r < column(t, "mode_id").size(); ++r)
-          branches.push_back({{"mode_id", column(t, "mode_id").at(r)},
-                              {"curves", column(t, "curves").at(r)},
-                              {"spread_scaled", column(t, "spread_scaled").at(r)},
-                              {"quality", column(t, "quality").at(r)}});
+        for (std::size_t r = 0; r < t.column("mode_id").size(); ++r)
+          branches.push_back({{"mode_id", t.column("mode_id").at(r)},
+                              {"curves", t.column("curves").at(r)},
+                              {"spread_scaled", t.column("spread_scaled").at(r)},
+                              {"quality", t.column("quality").at(r)}});
         collapses[n.label] = {{"available", true}, {"branches", branches}};
-        append_table_rows(collapse_points, row, "scaled", a.table("scaled"));
+        append_table_rows(collapse_points, row, a.table("scaled"));
         break;
       }
       case StageKind::layer_stats: {
         const Artifact a = load_entry_artifact(store, n.key);
         if (!a.has_table("layer")) break;
         append_table_rows(layer, with(at, "mode", json_cell(a.summary.value("mode", Json(0)))),
-                          "layer", a.table("layer"));
+                          a.table("layer"));
         break;
       }
       default: {
@@ -366,7 +366,7 @@ ExportReport export_campaign(const Workflow& workflow, const Campaign& campaign,
         const Artifact a = load_entry_artifact(store, n.key);
         for (const auto& [name, t] : a.tables)
           append_table_rows(other_tables[std::string(to_string(n.kind)) + "_" + name + ".csv"], at,
-                            name, t);
+                            t);
         break;
       }
     }

@@ -11,40 +11,6 @@ namespace gs::pipeline {
 
 namespace {
 
-struct KnownUnit {
-  std::string_view table, column, unit;
-};
-
-// Units of the analysis tables' columns, which the analysis layer stores without units (its
-// tables are plain doubles); docs/export-format.md lists the same.
-constexpr KnownUnit kKnownUnits[] = {
-    {"spectrum", "omega", "rad s-1"},
-    {"spectrum", "phase", "rad"},
-    {"spectrum", "kinetic_energy", "J"},
-    {"peaks", "omega", "rad s-1"},
-    {"peaks", "omega_uncertainty", "rad s-1"},
-    {"peaks", "grid_omega", "rad s-1"},
-    {"peaks", "half_power_width", "rad s-1"},
-    {"modes", "omega", "rad s-1"},
-    {"moduli", "young", "Pa"},
-    {"moduli", "bulk", "Pa"},
-    {"moduli", "shear_modulus", "Pa"},
-    {"moduli", "compression_slope", "Pa"},
-    {"moduli", "compression_intercept", "Pa"},
-    {"moduli", "compression_slope_stderr", "Pa"},
-    {"moduli", "compression_slope_strain_rising", "Pa"},
-    {"moduli", "compression_slope_strain_falling", "Pa"},
-    {"moduli", "compression_loop_area", "Pa"},
-    {"moduli", "shear_slope", "Pa"},
-    {"moduli", "shear_intercept", "Pa"},
-    {"moduli", "shear_slope_stderr", "Pa"},
-    {"moduli", "shear_slope_strain_rising", "Pa"},
-    {"moduli", "shear_slope_strain_falling", "Pa"},
-    {"moduli", "shear_loop_area", "Pa"},
-    {"profile", "y", "m"},
-    {"profile", "mean_height", "m"},
-};
-
 /// "rad s-1" -> "rad_s", "m" -> "m", "" and "1" -> "".
 std::string unit_suffix(const std::string& unit) {
   std::istringstream in(unit);
@@ -92,35 +58,29 @@ void LongTable::write(const std::string& path) const {
   out.write(path);
 }
 
-std::string export_column_name(const std::string& table, const std::string& name,
-                               const std::string& stored_unit) {
-  std::string unit = stored_unit;
-  if (unit_suffix(unit).empty())
-    for (const KnownUnit& k : kKnownUnits)
-      if (k.table == table && k.column == name) unit = std::string(k.unit);
+std::string export_column_name(const std::string& name, const std::string& unit) {
   const std::string suffix = unit_suffix(unit);
   return suffix.empty() ? name : name + "_" + suffix;
 }
 
-void append_cells(LongTable::Row& row, const std::string& table, const io::ColumnTable& t,
-                  std::size_t r, const std::vector<std::string>& skip, const std::string& prefix) {
+void append_cells(LongTable::Row& row, const ColumnTable& t, std::size_t r,
+                  const std::vector<std::string>& skip, const std::string& prefix) {
   for (std::size_t c = 0; c < t.names.size(); ++c) {
     if (std::find(skip.begin(), skip.end(), t.names[c]) != skip.end()) continue;
     const std::string unit = c < t.units.size() ? t.units[c] : std::string();
-    const std::string header = prefix + export_column_name(table, t.names[c], unit);
+    const std::string header = prefix + export_column_name(t.names[c], unit);
     const bool taken =
         std::any_of(row.begin(), row.end(), [&](const auto& cell) { return cell.first == header; });
     if (!taken) row.emplace_back(header, CsvTable::cell(t.columns[c].at(r)));
   }
 }
 
-void append_table_rows(LongTable& out, const LongTable::Row& leading, const std::string& table,
-                       const io::ColumnTable& t, const std::vector<std::string>& skip,
-                       const std::string& prefix) {
+void append_table_rows(LongTable& out, const LongTable::Row& leading, const ColumnTable& t,
+                       const std::vector<std::string>& skip, const std::string& prefix) {
   const std::size_t rows = t.columns.empty() ? 0 : t.columns.front().size();
   for (std::size_t r = 0; r < rows; ++r) {
     LongTable::Row row = leading;
-    append_cells(row, table, t, r, skip, prefix);
+    append_cells(row, t, r, skip, prefix);
     out.add(row);
   }
 }

@@ -31,24 +31,19 @@ class LongTable {
   std::vector<std::vector<std::string>> rows_;  ///< cells by column index; shorter rows padded
 };
 
-/// The CSV header of column `name` of the node table `table` (e.g. "spectrum"): the name with
-/// its SI unit appended ("omega" -> "omega_rad_s"). The unit is the one stored with the column,
-/// or, where the stored unit is empty, the one docs/export-format.md lists for that table's
-/// column; columns of unknown unit keep their bare name.
-std::string export_column_name(const std::string& table, const std::string& name,
-                               const std::string& stored_unit);
+/// The CSV header of a column: its name with its SI unit appended ("omega", "rad s-1" ->
+/// "omega_rad_s"); a dimensionless column ("" or "1") keeps its bare name.
+std::string export_column_name(const std::string& name, const std::string& unit);
 
 /// Appends to `row` the cells of row `r` of `t`: every column (named by export_column_name,
 /// with `prefix` prepended) except those in `skip` and those whose header `row` already holds.
-void append_cells(LongTable::Row& row, const std::string& table, const io::ColumnTable& t,
-                  std::size_t r, const std::vector<std::string>& skip = {},
-                  const std::string& prefix = "");
+void append_cells(LongTable::Row& row, const ColumnTable& t, std::size_t r,
+                  const std::vector<std::string>& skip = {}, const std::string& prefix = "");
 
 /// Appends one row per row of `t`: the `leading` cells, then every column of `t` (named by
 /// export_column_name, with `prefix` prepended) except those in `skip` and those whose header
 /// the leading cells already hold.
-void append_table_rows(LongTable& out, const LongTable::Row& leading, const std::string& table,
-                       const io::ColumnTable& t, const std::vector<std::string>& skip = {},
-                       const std::string& prefix = "");
+void append_table_rows(LongTable& out, const LongTable::Row& leading, const ColumnTable& t,
+                       const std::vector<std::string>& skip = {}, const std::string& prefix = "");
 
 }  // namespace gs::pipeline

@@ -30,14 +30,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-io::ColumnTable to_columns(const analysis::Table& t) {
-  io::ColumnTable out;
-  out.names = t.names();
-  for (std::size_t c = 0; c < t.cols(); ++c) out.columns.push_back(t.column(c));
-  out.units.assign(out.names.size(), "");
-  return out;
-}
-
 std::vector<Artifact> inputs_of(const Campaign& c, const NodeSpec& node, const StageEnv& env) {
   std::vector<Artifact> out;
   for (std::size_t in : node.inputs) out.push_back(load_entry_artifact(env.store, c.nodes[in].key));
@@ -71,28 +63,28 @@ Artifact moduli(const NodeSpec& node, const std::vector<Artifact>& in) {
   const auto other_shear_relation = shear_relation == analysis::ShearRelation::PaperAsWritten
                                         ? analysis::ShearRelation::EngineeringStrain
                                         : analysis::ShearRelation::PaperAsWritten;
-  const io::ColumnTable& comp = in.at(0).table("cycle");
-  const io::ColumnTable& shear = in.at(1).table("cycle");
+  const ColumnTable& comp = in.at(0).table("cycle");
+  const ColumnTable& shear = in.at(1).table("cycle");
   // The compression cycle records eps_yy < 0 under a compressive (positive) sigma_yy; the fit
   // needs one sign convention, so the strain is taken positive in compression.
-  std::vector<double> comp_strain = column(comp, "strain");
+  std::vector<double> comp_strain = comp.column("strain");
   for (double& e : comp_strain) e = -e;
   const Json meta = {{"stress", in.at(0).summary.at("stress")}};
   try {
-    const analysis::StressStrainCycle c{comp_strain, column(comp, "stress")};
-    const analysis::StressStrainCycle sh{column(shear, "strain"), column(shear, "stress")};
+    const analysis::StressStrainCycle c{comp_strain, comp.column("stress")};
+    const analysis::StressStrainCycle sh{shear.column("strain"), shear.column("stress")};
     const analysis::ElasticModuli m = analysis::elastic_moduli(c, sh, relation, shear_relation);
     Artifact a;
     a.summary = meta;
     a.summary["available"] = true;
     a.summary["moduli"] = m;
-    a.add_table("moduli", to_columns(analysis::to_table(m)));
+    a.add_table("moduli", analysis::to_table(m));
     // Both readings of eq. (7) are reported; the other one may be unphysical (nu out of range).
     try {
       const analysis::ElasticModuli other =
           analysis::elastic_moduli(c, sh, relation, other_shear_relation);
       a.summary["other_shear_reading"] = other;
-      a.add_table("moduli_other_shear_reading", to_columns(analysis::to_table(other)));
+      a.add_table("moduli_other_shear_reading", analysis::to_table(other));
     } catch (const InputError& e) {
       a.summary["other_shear_reading"] = {{"available", false}, {"reason", e.what()}};
     }
@@ -111,17 +103,16 @@ Artifact moduli_vs_stress(const NodeSpec& node, const std::vector<Artifact>& in)
                           " Pa: ", m.summary.value("reason", "")));
       continue;
     }
-    const io::ColumnTable& t = m.table("moduli");
+    const ColumnTable& t = m.table("moduli");
     stress.push_back(m.summary.at("stress"));
-    bulk.push_back(column(t, "bulk").at(0));
-    shear.push_back(column(t, "shear_modulus").at(0));
-    young.push_back(column(t, "young").at(0));
-    poisson.push_back(column(t, "poisson").at(0));
+    bulk.push_back(t.column("bulk").at(0));
+    shear.push_back(t.column("shear_modulus").at(0));
+    young.push_back(t.column("young").at(0));
+    poisson.push_back(t.column("poisson").at(0));
     const bool other = m.has_table("moduli_other_shear_reading");
-    bulk_other.push_back(other ? column(m.table("moduli_other_shear_reading"), "bulk").at(0)
-                               : kNaN);
+    bulk_other.push_back(other ? m.table("moduli_other_shear_reading").column("bulk").at(0) : kNaN);
     shear_other.push_back(
-        other ? column(m.table("moduli_other_shear_reading"), "shear_modulus").at(0) : kNaN);
+        other ? m.table("moduli_other_shear_reading").column("shear_modulus").at(0) : kNaN);
   }
   Artifact a;
   a.add_table("moduli", {{"stress", "bulk", "shear_modulus", "young", "poisson",
@@ -134,7 +125,7 @@ Artifact moduli_vs_stress(const NodeSpec& node, const std::vector<Artifact>& in)
     try {
       const analysis::PowerLawFit f = analysis::fit_power_law(stress, *values, confidence);
       a.summary["power_law"][name] = f;
-      a.add_table(std::string("power_law_") + name, to_columns(analysis::to_table(f)));
+      a.add_table(std::string("power_law_") + name, analysis::to_table(f));
     } catch (const InputError& e) {
       a.summary["power_law"][name] = {{"available", false}, {"reason", e.what()}};
     }
@@ -233,7 +224,7 @@ Artifact spectrum(const NodeSpec& node, const std::vector<Artifact>& in) {
                {"drive_strain", steps ? strain_sum / double(steps) : kNaN},
                {"unconfined_steps", unconfined},
                {"fits", fits}};
-  io::ColumnTable table = to_columns(analysis::to_table(s));
+  ColumnTable table = analysis::to_table(s);
   for (std::size_t c = 0; c < std::size(kConfinement); ++c) {
     table.names.push_back(kConfinement[c].name);
     table.units.push_back(kConfinement[c].unit);
@@ -249,24 +240,24 @@ Artifact spectrum(const NodeSpec& node, const std::vector<Artifact>& in) {
 
 /// Whether each spectrum row is a step that kept its confinement.
 std::vector<bool> confined_rows(const Artifact& a) {
-  const io::ColumnTable& t = a.table("spectrum");
-  const std::vector<double>& c = column(t, "confined");
+  const ColumnTable& t = a.table("spectrum");
+  const std::vector<double>& c = t.column("confined");
   std::vector<bool> out(c.size());
   for (std::size_t k = 0; k < c.size(); ++k) out[k] = c[k] != 0;
   return out;
 }
 
 analysis::Spectrum spectrum_from(const Artifact& a) {
-  const io::ColumnTable& t = a.table("spectrum");
+  const ColumnTable& t = a.table("spectrum");
   analysis::Spectrum s;
-  s.omega = column(t, "omega");
-  s.local_strain = column(t, "local_strain");
-  s.phase = column(t, "phase");
-  s.drive_strain = column(t, "drive_strain");
-  s.transfer = column(t, "transfer");
-  s.coordination = column(t, "coordination");
-  s.slipping_ratio = column(t, "slipping_ratio");
-  s.kinetic_energy = column(t, "kinetic_energy");
+  s.omega = t.column("omega");
+  s.local_strain = t.column("local_strain");
+  s.phase = t.column("phase");
+  s.drive_strain = t.column("drive_strain");
+  s.transfer = t.column("transfer");
+  s.coordination = t.column("coordination");
+  s.slipping_ratio = t.column("slipping_ratio");
+  s.kinetic_energy = t.column("kinetic_energy");
   return s;
 }
 
@@ -315,7 +306,7 @@ Artifact peaks(const NodeSpec& node, const std::vector<Artifact>& in) {
     const analysis::PeakSearch search = analysis::find_peaks(select_rows(full, keep), opt);
     a.summary["available"] = true;
     a.summary["no_peak_reason"] = search.no_peak_reason;
-    a.add_table("peaks", to_columns(analysis::to_table(search)));
+    a.add_table("peaks", analysis::to_table(search));
   } catch (const InputError& e) {
     a.summary["available"] = false;
     a.summary["reason"] = e.what();
@@ -326,19 +317,19 @@ Artifact peaks(const NodeSpec& node, const std::vector<Artifact>& in) {
 std::vector<analysis::Peak> peaks_from(const Artifact& a) {
   std::vector<analysis::Peak> out;
   if (!a.has_table("peaks")) return out;
-  const io::ColumnTable& t = a.table("peaks");
-  const auto& omega = column(t, "omega");
+  const ColumnTable& t = a.table("peaks");
+  const auto& omega = t.column("omega");
   for (std::size_t k = 0; k < omega.size(); ++k) {
     analysis::Peak p;
     p.omega = omega[k];
-    p.height = column(t, "height")[k];
-    p.omega_uncertainty = column(t, "omega_uncertainty")[k];
-    p.height_uncertainty = column(t, "height_uncertainty")[k];
-    p.prominence = column(t, "prominence")[k];
-    p.grid_index = std::size_t(column(t, "grid_index")[k]);
-    p.grid_omega = column(t, "grid_omega")[k];
-    p.grid_height = column(t, "grid_height")[k];
-    p.refined = column(t, "refined")[k] != 0;
+    p.height = t.column("height")[k];
+    p.omega_uncertainty = t.column("omega_uncertainty")[k];
+    p.height_uncertainty = t.column("height_uncertainty")[k];
+    p.prominence = t.column("prominence")[k];
+    p.grid_index = std::size_t(t.column("grid_index")[k]);
+    p.grid_omega = t.column("grid_omega")[k];
+    p.grid_height = t.column("grid_height")[k];
+    p.refined = t.column("refined")[k] != 0;
     out.push_back(p);
   }
   return out;
@@ -366,7 +357,7 @@ Artifact mode_tracking(const NodeSpec& node, const std::vector<Artifact>& in) {
   a.summary = meta;
   a.summary["available"] = true;
   a.summary["modes"] = tracking;
-  a.add_table("modes", to_columns(analysis::to_table(tracking)));
+  a.add_table("modes", analysis::to_table(tracking));
   // Softening onset of each mode.
   const analysis::SofteningOptions soft = params::softening_from_json(node.params.at("softening"));
   const auto axis = node.params.at("softening_axis") == "local_strain"
@@ -406,8 +397,8 @@ const analysis::TrackedMode* find_mode(const std::vector<analysis::TrackedMode>&
 std::vector<analysis::TrackedMode> modes_from(const Artifact& a) {
   std::vector<analysis::TrackedMode> out;
   if (!a.has_table("modes")) return out;
-  const io::ColumnTable& t = a.table("modes");
-  const auto& ids = column(t, "mode_id");
+  const ColumnTable& t = a.table("modes");
+  const auto& ids = t.column("mode_id");
   for (std::size_t r = 0; r < ids.size(); ++r) {
     const int id = int(ids[r]);
     if (out.empty() || out.back().id != id) {
@@ -415,10 +406,10 @@ std::vector<analysis::TrackedMode> modes_from(const Artifact& a) {
       out.back().id = id;
     }
     analysis::TrackedMode& m = out.back();
-    m.steps.push_back(std::size_t(column(t, "step")[r]));
-    m.drive_strain.push_back(column(t, "drive_strain")[r]);
-    m.omega.push_back(column(t, "omega")[r]);
-    m.peak_height.push_back(column(t, "peak_height")[r]);
+    m.steps.push_back(std::size_t(t.column("step")[r]));
+    m.drive_strain.push_back(t.column("drive_strain")[r]);
+    m.omega.push_back(t.column("omega")[r]);
+    m.peak_height.push_back(t.column("peak_height")[r]);
   }
   return out;
 }

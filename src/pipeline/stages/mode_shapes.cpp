@@ -52,10 +52,10 @@ Artifact mode_shapes(const NodeSpec& node, const std::vector<Artifact>& in) {
                {"friction", sweep.summary.at("friction")},
                {"boundary", sweep.summary.value("boundary", "")}};
   const std::vector<double> resonance =
-      peaks.has_table("peaks") ? column(peaks.table("peaks"), "omega") : std::vector<double>{};
+      peaks.has_table("peaks") ? peaks.table("peaks").column("omega") : std::vector<double>{};
   const std::size_t steps = sweep_step_count(sweep);
-  const std::vector<double>& step_omega = column(sweep.table("steps"), "omega");
-  const std::vector<double>& confined = column(sweep.table("steps"), "confined");
+  const std::vector<double>& step_omega = sweep.table("steps").column("omega");
+  const std::vector<double>& confined = sweep.table("steps").column("confined");
   std::vector<double> strain_cols[8], disp_cols[7];
   Json skipped = Json::array();
   for (std::size_t m = 0; m < resonance.size(); ++m) {
@@ -130,10 +130,10 @@ Artifact mode_shapes(const NodeSpec& node, const std::vector<Artifact>& in) {
       skipped.push_back(msg("resonance ", m, " at ", resonance[m], " rad/s: ", e.what()));
     }
   }
-  io::ColumnTable strain{{"resonance", "omega", "step_omega", "relative_height", "strain_amplitude",
-                          "strain_phase", "signed_strain", "largest_strain"},
-                         {"", "rad s-1", "rad s-1", "", "", "rad", "", ""},
-                         {}};
+  ColumnTable strain{{"resonance", "omega", "step_omega", "relative_height", "strain_amplitude",
+                      "strain_phase", "signed_strain", "largest_strain"},
+                     {"", "rad s-1", "rad s-1", "", "", "rad", "", ""},
+                     {}};
   for (auto& c : strain_cols) strain.columns.push_back(std::move(c));
   // The ideal profiles, scaled to the measured largest strain of each resonance.
   for (const Ideal& ideal : kIdeal) {
@@ -145,11 +145,10 @@ Artifact mode_shapes(const NodeSpec& node, const std::vector<Artifact>& in) {
     strain.columns.push_back(std::move(v));
   }
   a.add_table("strain_profile", std::move(strain));
-  io::ColumnTable displacement{
-      {"resonance", "omega", "step_omega", "relative_height", "displacement_amplitude",
-       "displacement_phase", "signed_displacement"},
-      {"", "rad s-1", "rad s-1", "", "m", "rad", "m"},
-      {}};
+  ColumnTable displacement{{"resonance", "omega", "step_omega", "relative_height",
+                            "displacement_amplitude", "displacement_phase", "signed_displacement"},
+                           {"", "rad s-1", "rad s-1", "", "m", "rad", "m"},
+                           {}};
   for (auto& c : disp_cols) displacement.columns.push_back(std::move(c));
   a.add_table("displacement_profile", std::move(displacement));
   a.summary["resonances"] = resonance;

@@ -23,13 +23,13 @@ Artifact resonance_modulus(const NodeSpec& node, const std::vector<Artifact>& in
   // The first resonance at the lowest drive amplitude: the linear regime.
   double omega = kNaN, strain = kNaN;
   if (modes.has_table("modes")) {
-    const io::ColumnTable& t = modes.table("modes");
-    const auto& id = column(t, "mode_id");
-    const auto& drive = column(t, "drive_strain");
+    const ColumnTable& t = modes.table("modes");
+    const auto& id = t.column("mode_id");
+    const auto& drive = t.column("drive_strain");
     for (std::size_t r = 0; r < id.size(); ++r)
       if (id[r] == 0 && (std::isnan(strain) || drive[r] < strain)) {
         strain = drive[r];
-        omega = column(t, "omega")[r];
+        omega = t.column("omega")[r];
       }
   }
   if (std::isnan(omega)) {
@@ -48,9 +48,9 @@ Artifact resonance_modulus(const NodeSpec& node, const std::vector<Artifact>& in
   // The compression cycle's slope is the P-wave modulus M = K + 4G/3 in uniaxial strain.
   double cycles_m = kNaN, cycles_k = kNaN;
   if (in.size() > 2 && in[2].summary.value("available", false)) {
-    const io::ColumnTable& t = in[2].table("moduli");
-    cycles_m = column(t, "compression_slope").at(0);
-    cycles_k = column(t, "bulk").at(0);
+    const ColumnTable& t = in[2].table("moduli");
+    cycles_m = t.column("compression_slope").at(0);
+    cycles_k = t.column("bulk").at(0);
   }
   a.summary["available"] = true;
   a.add_table(

@@ -72,8 +72,8 @@ const ScalarField kScalars[] = {
 };
 #undef GS_SCALAR
 
-io::ColumnTable series_table(const AcStepRecord& r) {
-  io::ColumnTable t;
+ColumnTable series_table(const AcStepRecord& r) {
+  ColumnTable t;
   for (const SeriesField& f : kSeries) {
     t.names.push_back(f.name);
     t.units.push_back(f.unit);
@@ -87,18 +87,18 @@ io::ColumnTable series_table(const AcStepRecord& r) {
   return t;
 }
 
-void series_from_table(const io::ColumnTable& t, std::size_t first, std::size_t count,
+void series_from_table(const ColumnTable& t, std::size_t first, std::size_t count,
                        AcStepRecord& r) {
   auto slice = [&](const std::vector<double>& c) {
     return std::vector<Real>(c.begin() + std::ptrdiff_t(first),
                              c.begin() + std::ptrdiff_t(first + count));
   };
-  for (const SeriesField& f : kSeries) r.*f.member = slice(column(t, f.name));
+  for (const SeriesField& f : kSeries) r.*f.member = slice(t.column(f.name));
   r.slab_y.clear();
   for (std::size_t s = 0;; ++s) {
     const std::string name = "slab_" + std::to_string(s);
     if (std::find(t.names.begin(), t.names.end(), name) == t.names.end()) break;
-    r.slab_y.push_back(slice(column(t, name)));
+    r.slab_y.push_back(slice(t.column(name)));
   }
 }
 
@@ -141,7 +141,7 @@ AcStepRecord step_from_artifact(const Artifact& a) {
   AcStepRecord r;
   for (const ScalarField& f : kScalars) f.set(r, a.summary.at(f.name).get<double>());
   r.wall_seconds = a.summary.value("wall_seconds", 0.0);
-  const io::ColumnTable& t = a.table("series");
+  const ColumnTable& t = a.table("series");
   series_from_table(t, 0, t.columns.empty() ? 0 : t.columns[0].size(), r);
   return r;
 }
@@ -149,7 +149,7 @@ AcStepRecord step_from_artifact(const Artifact& a) {
 Artifact sweep_artifact(const std::vector<AcStepRecord>& records, const nlohmann::json& meta) {
   Artifact a;
   a.summary = meta;
-  io::ColumnTable steps;
+  ColumnTable steps;
   for (const ScalarField& f : kScalars) {
     steps.names.push_back(f.name);
     steps.units.push_back(f.unit);
@@ -158,7 +158,7 @@ Artifact sweep_artifact(const std::vector<AcStepRecord>& records, const nlohmann
   steps.names.insert(steps.names.end(), {"first_row", "rows"});
   steps.units.insert(steps.units.end(), {"", ""});
   steps.columns.resize(steps.names.size());
-  io::ColumnTable series;
+  ColumnTable series;
   std::vector<double> wall;
   std::size_t row = 0;
   for (std::size_t k = 0; k < records.size(); ++k) {
@@ -167,7 +167,7 @@ Artifact sweep_artifact(const std::vector<AcStepRecord>& records, const nlohmann
     for (const ScalarField& f : kScalars) steps.columns[c++].push_back(f.get(r));
     steps.columns[c++].push_back(double(row));
     steps.columns[c++].push_back(double(r.time.size()));
-    const io::ColumnTable t = series_table(r);
+    const ColumnTable t = series_table(r);
     if (k == 0) {
       series.names = t.names;
       series.units = t.units;
@@ -191,15 +191,15 @@ Artifact sweep_artifact(const std::vector<AcStepRecord>& records, const nlohmann
 }
 
 std::size_t sweep_step_count(const Artifact& sweep) {
-  return column(sweep.table("steps"), "omega").size();
+  return sweep.table("steps").column("omega").size();
 }
 
 AcStepRecord sweep_step(const Artifact& sweep, std::size_t k) {
-  const io::ColumnTable& steps = sweep.table("steps");
+  const ColumnTable& steps = sweep.table("steps");
   AcStepRecord r;
-  for (const ScalarField& f : kScalars) f.set(r, column(steps, f.name).at(k));
-  const auto first = std::size_t(column(steps, "first_row").at(k));
-  const auto rows = std::size_t(column(steps, "rows").at(k));
+  for (const ScalarField& f : kScalars) f.set(r, steps.column(f.name).at(k));
+  const auto first = std::size_t(steps.column("first_row").at(k));
+  const auto rows = std::size_t(steps.column("rows").at(k));
   series_from_table(sweep.table("series"), first, rows, r);
   return r;
 }

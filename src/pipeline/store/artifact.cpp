@@ -6,7 +6,7 @@
 
 namespace gs::pipeline {
 
-const io::ColumnTable& Artifact::table(const std::string& name) const {
+const ColumnTable& Artifact::table(const std::string& name) const {
   for (const auto& [n, t] : tables)
     if (n == name) return t;
   std::string names;
@@ -18,14 +18,6 @@ bool Artifact::has_table(const std::string& name) const {
   for (const auto& [n, t] : tables)
     if (n == name) return true;
   return false;
-}
-
-const std::vector<double>& column(const io::ColumnTable& t, const std::string& name) {
-  for (std::size_t k = 0; k < t.names.size(); ++k)
-    if (t.names[k] == name) return t.columns[k];
-  std::string names;
-  for (const auto& n : t.names) names += (names.empty() ? "" : ", ") + n;
-  throw InputError(msg("no column \"", name, "\" in a table with columns ", names));
 }
 
 void write_artifact_file(const std::string& path, const Artifact& a) {

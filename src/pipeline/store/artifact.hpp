@@ -16,19 +16,16 @@ namespace gs::pipeline {
 
 struct Artifact {
   nlohmann::json summary = nlohmann::json::object();
-  std::vector<std::pair<std::string, io::ColumnTable>> tables;
+  std::vector<std::pair<std::string, ColumnTable>> tables;
 
   /// Appends a table; all columns must have the same length.
-  void add_table(std::string name, io::ColumnTable table) {
+  void add_table(std::string name, ColumnTable table) {
     tables.emplace_back(std::move(name), std::move(table));
   }
   /// The table called `name`; throws gs::InputError when absent.
-  const io::ColumnTable& table(const std::string& name) const;
+  const ColumnTable& table(const std::string& name) const;
   bool has_table(const std::string& name) const;
 };
-
-/// The column called `name` of `t`; throws gs::InputError naming the table's columns.
-const std::vector<double>& column(const io::ColumnTable& t, const std::string& name);
 
 /// Writes data.h5 at `path` (atomically) / reads it back.
 void write_artifact_file(const std::string& path, const Artifact& artifact);

@@ -13,18 +13,17 @@ namespace {
 using nlohmann::json;
 
 TEST(Table, NamedColumnsOfEqualLength) {
-  Table t;
+  ColumnTable t;
   t.add_column("omega", {1.0, 2.0});
   t.add_column("eps", {3.0, 4.0});
+  t.add_column("y", {5.0, 6.0}, "m");
+  EXPECT_EQ(t.units, (std::vector<std::string>{"", "", "m"}));
   EXPECT_EQ(t.rows(), 2u);
-  EXPECT_EQ(t.cols(), 2u);
+  EXPECT_EQ(t.cols(), 3u);
   EXPECT_EQ(t.column("eps"), (std::vector<double>{3.0, 4.0}));
   EXPECT_THROW(t.column("phase"), InputError);
   EXPECT_THROW(t.add_column("x", {1.0}), std::logic_error);           // wrong length
   EXPECT_THROW(t.add_column("omega", {1.0, 2.0}), std::logic_error);  // duplicate
-  const json j = t;
-  EXPECT_EQ(j[1]["name"], "eps");
-  EXPECT_EQ(j[1]["values"][1], 4.0);
 }
 
 TEST(Json, SineFitAndOscillationRoundTripTheirNumbers) {
@@ -43,7 +42,7 @@ TEST(Json, SineFitAndOscillationRoundTripTheirNumbers) {
   o.fit = f;
   o.amplitude = f.amplitude;
   EXPECT_EQ(json(o)["fit"]["phase"], 0.5);
-  const Table t = to_table(o);
+  const ColumnTable t = to_table(o);
   EXPECT_EQ(t.rows(), 1u);
   EXPECT_EQ(t.column("fit_amplitude_2")[0], 1e-7);
 }
@@ -59,7 +58,7 @@ TEST(Json, NonFiniteAndMissingBecomeNull) {
   EXPECT_EQ(j["omega"], 1.2e5);
   PeakSearch s;
   s.peaks = {p};
-  const Table t = to_table(s);
+  const ColumnTable t = to_table(s);
   EXPECT_TRUE(std::isnan(t.column("q_factor")[0]));
   EXPECT_TRUE(json(s)["no_peak_reason"].is_null());
   // The whole document must serialise (nlohmann writes NaN as null).
@@ -74,15 +73,15 @@ TEST(Json, APeakHasTheSameFieldsAsJsonAndAsTableColumns) {
   const json j = p;
   PeakSearch s;
   s.peaks = {p, p};
-  const Table t = to_table(s);
+  const ColumnTable t = to_table(s);
   ASSERT_EQ(t.rows(), 2u);
   ASSERT_EQ(t.cols(), j.size());
-  for (const std::string& name : t.names()) EXPECT_TRUE(j.contains(name)) << name;
+  for (const std::string& name : t.names) EXPECT_TRUE(j.contains(name)) << name;
   EXPECT_EQ(t.column("grid_index")[1], 7.0);
   EXPECT_EQ(t.column("refined")[0], 1.0);
   EXPECT_EQ(j["refined"], true);
   // No peak: the same columns, no rows, so that a table reader still finds them.
-  EXPECT_EQ(to_table(PeakSearch{}).names(), t.names());
+  EXPECT_EQ(to_table(PeakSearch{}).names, t.names);
   EXPECT_EQ(to_table(PeakSearch{}).rows(), 0u);
 }
 
@@ -91,7 +90,7 @@ TEST(Json, ASpectrumWritesItsOptionalColumnsOnlyWhenItHasThem) {
   s.omega = {1e5, 2e5};
   s.local_strain = s.phase = s.drive_strain = s.transfer = {1.0, 2.0};
   json j = s;
-  Table t = to_table(s);
+  ColumnTable t = to_table(s);
   EXPECT_EQ(j.size(), 5u);
   EXPECT_EQ(t.cols(), 5u);
   EXPECT_FALSE(j.contains("coordination"));
@@ -101,6 +100,34 @@ TEST(Json, ASpectrumWritesItsOptionalColumnsOnlyWhenItHasThem) {
   EXPECT_EQ(j["coordination"][1], 4.6);
   EXPECT_EQ(t.column("coordination")[1], 4.6);
   EXPECT_FALSE(t.has_column("slipping_ratio"));
+}
+
+TEST(Table, DimensionalColumnsCarryTheirUnits) {
+  const auto unit = [](const ColumnTable& t, const std::string& name) {
+    for (std::size_t c = 0; c < t.cols(); ++c)
+      if (t.names[c] == name) return t.units[c];
+    ADD_FAILURE() << "no column " << name;
+    return std::string();
+  };
+  Spectrum s;
+  s.omega = s.local_strain = s.phase = s.drive_strain = s.transfer = s.kinetic_energy = {1.0};
+  const ColumnTable spectrum = to_table(s);
+  ASSERT_EQ(spectrum.units.size(), spectrum.cols());
+  EXPECT_EQ(unit(spectrum, "omega"), "rad s-1");
+  EXPECT_EQ(unit(spectrum, "phase"), "rad");
+  EXPECT_EQ(unit(spectrum, "kinetic_energy"), "J");
+  EXPECT_EQ(unit(spectrum, "local_strain"), "");
+  // Nested results keep their own units under their prefix.
+  const ColumnTable moduli = to_table(ElasticModuli{});
+  EXPECT_EQ(unit(moduli, "bulk"), "Pa");
+  EXPECT_EQ(unit(moduli, "poisson"), "");
+  EXPECT_EQ(unit(moduli, "compression_slope"), "Pa");
+  EXPECT_EQ(unit(moduli, "shear_loop_area"), "Pa");
+  EXPECT_EQ(unit(moduli, "shear_r_squared"), "");
+  // A peak table without peaks still states them.
+  const ColumnTable peaks = to_table(PeakSearch{});
+  EXPECT_EQ(unit(peaks, "half_power_width"), "rad s-1");
+  EXPECT_EQ(unit(peaks, "height"), "");
 }
 
 TEST(Json, EnumsAreNamed) {
@@ -116,7 +143,7 @@ TEST(Json, EnumsAreNamed) {
   const json j = tr;
   EXPECT_EQ(j["modes"][0]["fate"], "merged");
   EXPECT_EQ(j["modes"][0]["merged_into"], 1);
-  const Table t = to_table(tr);
+  const ColumnTable t = to_table(tr);
   EXPECT_EQ(t.rows(), 2u);
   EXPECT_EQ(t.column("fate")[1], 1.0);
   ElasticModuli e;
@@ -134,7 +161,7 @@ TEST(Columns, EveryResultHasATable) {
   sp.phase = {0, 0};
   sp.drive_strain = {1, 1};
   sp.transfer = {3, 4};
-  const Table st = to_table(sp);
+  const ColumnTable st = to_table(sp);
   EXPECT_EQ(st.rows(), 2u);
   EXPECT_FALSE(st.has_column("coordination"));
   ModeShape ms;

@@ -32,7 +32,7 @@ std::set<std::string> changed(const std::map<std::string, std::string>& a,
 TEST(CampaignKeys, KeyIsTheHashOfTheCanonicalRecord) {
   // Written out by hand: sorted keys, no spaces, shortest doubles.
   const std::string record =
-      R"({"inputs":["ab","cd"],"kind":"peaks","params":{"a":0.5,"b":[1,2]},"schema":1,"version":3})";
+      R"({"inputs":["ab","cd"],"kind":"peaks","params":{"a":0.5,"b":[1,2]},"schema":1,"version":4})";
   json params = json::object();
   params["b"] = {1, 2};
   params["a"] = 0.5;

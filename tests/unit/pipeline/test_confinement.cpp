@@ -52,10 +52,10 @@ TEST(Confinement, WeakServoIsFlaggedAndItsStepsLeftOutOfThePeaks) {
   EXPECT_TRUE(warned);
   // The spectrum flags exactly those steps, and the peaks name them as left out.
   const Artifact spectrum = entry(cache, c, "spectrum/" + where);
-  const io::ColumnTable& t = spectrum.table("spectrum");
-  const auto& confined = column(t, "confined");
-  const auto& omega = column(t, "omega");
-  const auto& mean = column(t, "bottom_mean_stress");
+  const ColumnTable& t = spectrum.table("spectrum");
+  const auto& confined = t.column("confined");
+  const auto& omega = t.column("omega");
+  const auto& mean = t.column("bottom_mean_stress");
   std::vector<double> flagged;
   for (std::size_t k = 0; k < confined.size(); ++k) {
     EXPECT_EQ(confined[k] != 0, std::abs(mean[k] - 1e5) <= 0.02 * 1e5) << "omega " << omega[k];
@@ -65,7 +65,7 @@ TEST(Confinement, WeakServoIsFlaggedAndItsStepsLeftOutOfThePeaks) {
   const Artifact peaks = entry(cache, c, "peaks/" + where);
   EXPECT_EQ(peaks.summary.at("excluded_unconfined_omegas").get<std::vector<double>>(), flagged);
   if (peaks.has_table("peaks")) {
-    for (double w : column(peaks.table("peaks"), "grid_omega"))
+    for (double w : peaks.table("peaks").column("grid_omega"))
       EXPECT_EQ(std::count(flagged.begin(), flagged.end(), w), 0) << "peak on a flagged step";
   }
 

@@ -14,8 +14,10 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "analysis/columns.hpp"
 #include "core/error.hpp"
 #include "dem/material.hpp"
 #include "io/scene_json.hpp"
@@ -197,6 +199,35 @@ TEST(DocExamples, TheRecordTablesAreTheCodes) {
     for (const RecordColumn& c : columns) code.emplace_back(c.name, c.unit);
     EXPECT_EQ(record_table(section), code) << "docs/records-format.md, ### " << section;
   }
+}
+
+TEST(DocExamples, TheAnalysisUnitsAreTheCodes) {
+  // (table, column, unit) of every dimensional column the analysis stages store.
+  std::set<std::tuple<std::string, std::string, std::string>> code, documented;
+  analysis::Spectrum spectrum;
+  spectrum.omega = spectrum.local_strain = spectrum.phase = spectrum.drive_strain =
+      spectrum.transfer = spectrum.coordination = spectrum.slipping_ratio =
+          spectrum.kinetic_energy = {1.0};
+  for (const auto& [table, t] :
+       {std::pair{"spectrum", analysis::to_table(spectrum)},
+        std::pair{"peaks", analysis::to_table(analysis::PeakSearch{})},
+        std::pair{"modes", analysis::to_table(analysis::ModeTracking{})},
+        std::pair{"moduli", analysis::to_table(analysis::ElasticModuli{})}})
+    for (std::size_t c = 0; c < t.cols(); ++c)
+      if (!t.units[c].empty()) code.emplace(table, t.names[c], t.units[c]);
+  bool inside = false;
+  const std::regex row(R"(^\| `([a-z_]+)` \| (.*) \| ([^|]+) \|$)");
+  const std::regex name("`([a-z_0-9]+)`");
+  for (const std::string& line : document_lines("export-format.md")) {
+    if (line.rfind("#", 0) == 0) inside = line == "### Units of the analysis columns";
+    std::smatch m;
+    if (!inside || !std::regex_search(line, m, row)) continue;
+    const std::string columns = m[2].str();
+    for (auto it = std::sregex_iterator(columns.begin(), columns.end(), name);
+         it != std::sregex_iterator(); ++it)
+      documented.emplace(m[1].str(), (*it)[1].str(), m[3].str());
+  }
+  EXPECT_EQ(documented, code) << "docs/export-format.md, ### Units of the analysis columns";
 }
 
 TEST(DocExamples, EveryDocumentedFrequencyFormIsAccepted) {

@@ -102,9 +102,9 @@ TEST(ProtocolCommand, PreparesTheWorkflowsSampleAndSweepsItAsTheWorkflowDoes) {
   ASSERT_TRUE(report.complete());
   EXPECT_EQ(recorder.ran.count(prep.label), 0u) << "the workflow prepared its sample again";
   const LoadedWorkflow ran = load_campaign(dir + "/sample.sweep.json");
-  const io::ColumnTable ours =
+  const ColumnTable ours =
       load_entry_artifact(store, node_of(ran.campaign, StageKind::spectrum).key).table("spectrum");
-  const io::ColumnTable theirs =
+  const ColumnTable theirs =
       load_entry_artifact(store, node_of(expected, StageKind::spectrum).key).table("spectrum");
   ASSERT_EQ(ours.names, theirs.names);
   for (std::size_t c = 0; c < ours.columns.size(); ++c)
