@@ -272,9 +272,9 @@ void Stepper::evaluate_forces() {
           const auto wall_history_bottom = state_.wall_contacts.tangential_displacement[0];
           const auto wall_history_top = state_.wall_contacts.tangential_displacement[1];
           if (state_.loads.empty())
-            compute_forces<decltype(m), false>(false, false, 0.0, false);
+            compute_forces<decltype(m), false>(false, false, 0.0);
           else
-            compute_forces<decltype(m), true>(false, false, 0.0, false);
+            compute_forces<decltype(m), true>(false, false, 0.0);
           store_pair_history();  // the statuses of this evaluation are kept
           state_.pairs.tangential_displacement = pair_history;
           state_.wall_contacts.tangential_displacement[0] = wall_history_bottom;
@@ -373,24 +373,18 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
       rebuild_candidates();
     }
     // A stop request seen here ends the run after this step; one seen later waits a step. A
-    // step an observer samples keeps the next step's drift folded in: the pass copies x, v and w
-    // of this step (and its forces) before drifting, the observer reads the copy, and if it ends
-    // the run the copy is put back, so that the records hold this step as after any last step.
+    // step an observer samples ends as a run's last step would (no drift folded in), so that
+    // the records then hold x, v and w of this step.
     const bool observed = observer && s.step + 1 == observer->next_step();
-    const bool drift_next = done + 1 < steps && !(stop && stop->load(std::memory_order_relaxed));
-    compute_forces<Model, Loads>(true, drift_next, dt, observed && drift_next);
+    const bool drift_next =
+        done + 1 < steps && !observed && !(stop && stop->load(std::memory_order_relaxed));
+    compute_forces<Model, Loads>(true, drift_next, dt);
     for (int w = 0; w < 2; ++w) update_servo(s.walls[w], w, s.box, dt);
     s.time += dt;
     ++s.step;
     ++done;
     drifted = drift_next;
-    if (observed) {
-      const PairBead* seen = drifted ? observed_beads_.data() : pair_beads_.data();
-      if (!observer->observe(LiveState(s, seen, candidates_))) {
-        if (drifted) undo_drift();
-        break;
-      }
-    }
+    if (observed && !observer->observe(LiveState(s, pair_beads_.data(), candidates_))) break;
   }
   store_pair_history();
   store_bead_state();
@@ -398,8 +392,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
 }
 
 template <class Model, bool Loads>
-void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real history_dt,
-                             bool keep_step) {
+void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real history_dt) {
   DemState& s = state_;
   Particles& p = s.particles;
   ContactCandidates& cand = candidates_;
@@ -437,7 +430,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     }
   }
   record_.valid = false;
-  if (keep_step) observed_beads_.resize(n);
   const auto bead_block = [&](std::size_t b, bool drift) {
     const std::size_t begin = b * kBeadBlock, end = std::min(n, begin + kBeadBlock);
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
@@ -508,21 +500,15 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       const bool finite = std::isfinite((sum[0] + sum[1]) + (sum[2] + sum[3]));
       const bool bead_fault = wall_fault || !finite || x[1] < s.walls[0].y || x[1] > s.walls[1].y;
       if (bead_fault) fault_.store(true, std::memory_order_relaxed);
-      // Only a run's last step needs them (the next run's first kick, observables), an observed
-      // step (whose run may end there) and an error report.
-      if (!drift || bead_fault || keep_step) {
+      // Only a run's last step needs them (the next run's first kick, observables), and an
+      // error report.
+      if (!drift || bead_fault) {
         p.force[k] = vec3(f);
         p.torque[k] = vec3(t);
         if (record) {
           record_.contact_force[k] = vec3(f_contact);
           record_.contact_torque[k] = vec3(t);
         }
-      }
-      if (keep_step) {
-        PairBead& seen = observed_beads_[k];
-        store_row(seen.position, x);
-        store_row(seen.velocity, v);
-        store_row(seen.angular_velocity, w);
       }
       // A faulty bead keeps the state its fault was found in, for the error report.
       if (drift && !bead_fault) {
@@ -636,15 +622,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     raise_numerical_error();
   }
 }
-void Stepper::undo_drift() {
-  for_each_block(pair_beads_.size(), threads_, drift_schedule_,
-                 [&](std::size_t, std::size_t begin, std::size_t end) {
-                   std::copy(observed_beads_.begin() + std::ptrdiff_t(begin),
-                             observed_beads_.begin() + std::ptrdiff_t(end),
-                             pair_beads_.begin() + std::ptrdiff_t(begin));
-                 });
-}
-
 void Stepper::raise_step_length_error(std::size_t k, Real limit) const {
   const DemState& s = state_;
   const Particles& p = s.particles;

@@ -73,13 +73,8 @@ class Stepper {
   std::int64_t run_model(std::int64_t steps, const std::atomic<bool>* stop, RunObserver* observer);
   /// drift_next: also do the first half (kick and drift) of the next step, see run_model.
   /// history_dt: the time step of the tangential history increment (0: the history as given).
-  /// keep_step: copy each bead's x, v and w of this step to observed_beads_ before its drift, and
-  /// store its force and torque (an observed step).
   template <class Model, bool Loads>
-  void compute_forces(bool second_half_kick, bool drift_next, Real history_dt, bool keep_step);
-  /// The beads' records back to the step observed_beads_ holds (an observed step that ends the
-  /// run after its drift was folded in).
-  void undo_drift();
+  void compute_forces(bool second_half_kick, bool drift_next, Real history_dt);
   void prepare();
   void rebuild_candidates();
   void refresh_pair_beads();  // pair_beads_ from the state
@@ -120,8 +115,6 @@ class Stepper {
   // The beads' positions, velocities and spins during a run (the pair pass reads them here, see
   // pair_kernel.hpp); state_.particles has them at every return, list build and error.
   std::vector<PairBead> pair_beads_;
-  // x, v and w of the last observed step, which the pass drifted past (see run_model).
-  std::vector<PairBead> observed_beads_;
   // Positions when candidates_ was built, rounded to float (fourth entry 0).
   std::vector<FloatRow> position_at_candidates_;
   Real candidate_rounding_ = 0;     // max |x - float(x)| over those positions [m]

@@ -113,14 +113,20 @@ ContactCounts count_contacts(const LiveState& live, const BeadMask* select) {
 ContactCounts count_pair_contacts(const LiveState& live, const BeadMask& select) {
   ContactCounts out;
   for (const auto selected : select) out.beads += selected ? 1 : 0;
+  // Without branches: whether a candidate touches and touches the selection is data the
+  // predictor cannot learn (a sampler walks every candidate of the sample at each sample).
+  Index contacts = 0, slipping = 0, ends = 0;
   live.for_each_pair([&](Index i, Index j, ContactStatus status) {
-    if (status == ContactStatus::open) return;
-    const Index ends = Index(select[i] != 0) + Index(select[j] != 0);
-    if (ends == 0) return;
-    ++out.pair_contacts;
-    if (status == ContactStatus::slipping) ++out.pair_slipping;
-    out.contact_ends += ends;
+    const Index touching = Index(status != ContactStatus::open);
+    const Index e = (Index(select[i] != 0) + Index(select[j] != 0)) * touching;
+    const Index counted = Index(e != 0);
+    contacts += counted;
+    slipping += counted & Index(status == ContactStatus::slipping);
+    ends += e;
   });
+  out.pair_contacts = contacts;
+  out.pair_slipping = slipping;
+  out.contact_ends = ends;
   return out;
 }
 

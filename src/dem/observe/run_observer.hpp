@@ -39,10 +39,9 @@ class LiveState {
   const ContactCandidates& candidates_;
 };
 
-/// Sampled by Stepper::run after chosen steps. The step it names keeps the next step's drift
-/// folded into its force pass, which first copies the beads' x, v and w of the step for the
-/// observer: observing costs no pass of its own and changes no bit of the trajectory against a
-/// run split at the same steps.
+/// Sampled by Stepper::run after chosen steps. The step it names is computed without the next
+/// step's drift folded in (as a run's last step is), so that observing never changes a bit of the
+/// trajectory against a run split at the same steps.
 class RunObserver {
  public:
   virtual ~RunObserver() = default;

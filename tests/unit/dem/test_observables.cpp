@@ -91,7 +91,7 @@ TEST(Observables, AnObservedRunGivesTheBitsOfARunSplitAtItsSteps) {
     DemState observed = testing::overlapping_packing(), split = observed;
     Stepper a(observed, threads), b(split, threads);
     StateAt at({3, 7, 12});
-    // The observer ends the run at step 12, with the next step's drift already folded in.
+    // The observer ends the run at step 12, of the 30 asked for.
     EXPECT_EQ(a.run(30, nullptr, &at), 12);
     ASSERT_EQ(at.seen.size(), 3u);
     std::int64_t done = 0;
