@@ -111,23 +111,26 @@ TEST(Table, DimensionalColumnsCarryTheirUnits) {
   };
   Spectrum s;
   s.omega = s.local_strain = s.phase = s.drive_strain = s.transfer = s.kinetic_energy = {1.0};
-  const ColumnTable spectrum = to_table(s);
+  // Nested results keep their own units under their prefix; a peak table without peaks still
+  // states them.
+  const ColumnTable spectrum = to_table(s), moduli = to_table(ElasticModuli{}),
+                    peaks = to_table(PeakSearch{});
   ASSERT_EQ(spectrum.units.size(), spectrum.cols());
-  EXPECT_EQ(unit(spectrum, "omega"), "rad s-1");
-  EXPECT_EQ(unit(spectrum, "phase"), "rad");
-  EXPECT_EQ(unit(spectrum, "kinetic_energy"), "J");
-  EXPECT_EQ(unit(spectrum, "local_strain"), "");
-  // Nested results keep their own units under their prefix.
-  const ColumnTable moduli = to_table(ElasticModuli{});
-  EXPECT_EQ(unit(moduli, "bulk"), "Pa");
-  EXPECT_EQ(unit(moduli, "poisson"), "");
-  EXPECT_EQ(unit(moduli, "compression_slope"), "Pa");
-  EXPECT_EQ(unit(moduli, "shear_loop_area"), "Pa");
-  EXPECT_EQ(unit(moduli, "shear_r_squared"), "");
-  // A peak table without peaks still states them.
-  const ColumnTable peaks = to_table(PeakSearch{});
-  EXPECT_EQ(unit(peaks, "half_power_width"), "rad s-1");
-  EXPECT_EQ(unit(peaks, "height"), "");
+  const struct {
+    const ColumnTable& table;
+    const char *column, *unit;
+  } expected[] = {{spectrum, "omega", "rad s-1"},
+                  {spectrum, "phase", "rad"},
+                  {spectrum, "kinetic_energy", "J"},
+                  {spectrum, "local_strain", ""},
+                  {moduli, "bulk", "Pa"},
+                  {moduli, "poisson", ""},
+                  {moduli, "compression_slope", "Pa"},
+                  {moduli, "shear_loop_area", "Pa"},
+                  {moduli, "shear_r_squared", ""},
+                  {peaks, "half_power_width", "rad s-1"},
+                  {peaks, "height", ""}};
+  for (const auto& e : expected) EXPECT_EQ(unit(e.table, e.column), e.unit) << e.column;
 }
 
 TEST(Json, EnumsAreNamed) {
