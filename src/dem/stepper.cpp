@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <optional>
 
@@ -71,8 +72,8 @@ struct DisplacementMax {
 /// A result record's two rows: lo = (force, torque.x), hi = (torque.y, torque.z, unused).
 [[gnu::always_inline]] inline void load_side(const SideResult& r, Row& lo, Row& hi) {
   const Real* record = reinterpret_cast<const Real*>(&r);
-  lo = load_row(record);
-  hi = load_row(record + 4);
+  std::memcpy(&lo, record, sizeof lo);
+  hi = Row{record[4], record[5], 0.0, 0.0};
 }
 
 /// The longest step a bead may take: half the overlap range a contact accepts on the smallest

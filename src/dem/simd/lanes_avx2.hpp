@@ -82,10 +82,10 @@ struct Avx2Lanes {
     transpose(fx, fy, fz, tx, first[0], first[1], first[2], first[3]);
     transpose(ty, tz, z, z, second[0], second[1], second[2], second[3]);
     for (std::size_t lane = 0; lane < width; ++lane) {
-      // The record as eight doubles: force[0..2], torque[0] | torque[1..2], unused.
+      // The record as six doubles: force[0..2], torque[0] | torque[1..2].
       Real* record = reinterpret_cast<Real*>(records + (slot ? std::size_t(slot[lane]) : lane));
-      _mm256_store_pd(record, first[lane]);
-      _mm256_store_pd(record + 4, second[lane]);
+      _mm256_storeu_pd(record, first[lane]);
+      _mm_storeu_pd(record + 4, _mm256_castpd256_pd128(second[lane]));
     }
   }
   /// ContactStatus per lane: open 0, sticking 1, slipping 2 (slipping lanes are touching ones).

@@ -73,7 +73,7 @@ struct Avx512Lanes {
               row_pair(a, 3, offset) - row_pair(b, 3, offset), c0, c1, c2, unused);
   }
   /// records[slot[lane]] (records[lane] if slot is null): force[0..2], torque[0] as one 32-byte
-  /// store, torque[1..2] as one 16-byte store (the record's unused tail is left as it is).
+  /// store, torque[1..2] as one 16-byte store.
   [[gnu::always_inline]] static void store_sides(SideResult* records, const Index* slot, V fx, V fy,
                                                  V fz, V tx, V ty, V tz) {
     // t0 = (fx0 fy0 | fx2 fy2 | fx4 fy4 | fx6 fy6), t1 the odd lanes; t2, t3 for (fz, tx).
@@ -89,19 +89,19 @@ struct Avx512Lanes {
     for (std::size_t lane = 0; lane < width; ++lane)
       record[lane] = reinterpret_cast<Real*>(records + (slot ? std::size_t(slot[lane]) : lane));
     for (int h = 0; h < 4; ++h) {
-      _mm256_store_pd(record[lane_of[h][0]], _mm512_castpd512_pd256(halves[h]));
-      _mm256_store_pd(record[lane_of[h][1]], _mm512_extractf64x4_pd(halves[h], 1));
+      _mm256_storeu_pd(record[lane_of[h][0]], _mm512_castpd512_pd256(halves[h]));
+      _mm256_storeu_pd(record[lane_of[h][1]], _mm512_extractf64x4_pd(halves[h], 1));
     }
     // s0's 128-bit chunk c is lane 2c's (ty, tz), s1's lane 2c + 1's.
     const V s0 = _mm512_unpacklo_pd(ty, tz), s1 = _mm512_unpackhi_pd(ty, tz);
-    _mm_store_pd(record[0] + 4, _mm512_castpd512_pd128(s0));
-    _mm_store_pd(record[2] + 4, _mm512_extractf64x2_pd(s0, 1));
-    _mm_store_pd(record[4] + 4, _mm512_extractf64x2_pd(s0, 2));
-    _mm_store_pd(record[6] + 4, _mm512_extractf64x2_pd(s0, 3));
-    _mm_store_pd(record[1] + 4, _mm512_castpd512_pd128(s1));
-    _mm_store_pd(record[3] + 4, _mm512_extractf64x2_pd(s1, 1));
-    _mm_store_pd(record[5] + 4, _mm512_extractf64x2_pd(s1, 2));
-    _mm_store_pd(record[7] + 4, _mm512_extractf64x2_pd(s1, 3));
+    _mm_storeu_pd(record[0] + 4, _mm512_castpd512_pd128(s0));
+    _mm_storeu_pd(record[2] + 4, _mm512_extractf64x2_pd(s0, 1));
+    _mm_storeu_pd(record[4] + 4, _mm512_extractf64x2_pd(s0, 2));
+    _mm_storeu_pd(record[6] + 4, _mm512_extractf64x2_pd(s0, 3));
+    _mm_storeu_pd(record[1] + 4, _mm512_castpd512_pd128(s1));
+    _mm_storeu_pd(record[3] + 4, _mm512_extractf64x2_pd(s1, 1));
+    _mm_storeu_pd(record[5] + 4, _mm512_extractf64x2_pd(s1, 2));
+    _mm_storeu_pd(record[7] + 4, _mm512_extractf64x2_pd(s1, 3));
   }
   /// ContactStatus per lane as eight bytes: touching adds 1, slipping another 1.
   [[gnu::always_inline]] static void store_status(std::uint8_t* status, int touching,

@@ -94,8 +94,7 @@ struct ScalarLanes {
     c1 = load(a[0] + offset + 1) - load(b[0] + offset + 1);
     c2 = load(a[0] + offset + 2) - load(b[0] + offset + 2);
   }
-  /// records[slot[0]] (records[0] if slot is null), with the unused entries zero as the vector
-  /// passes leave them.
+  /// records[slot[0]] (records[0] if slot is null).
   static void store_sides(SideResult* records, const Index* slot, V fx, V fy, V fz, V tx, V ty,
                           V tz) {
     SideResult& r = records[slot ? std::size_t(slot[0]) : 0];
@@ -105,7 +104,6 @@ struct ScalarLanes {
     r.torque[0] = tx[0];
     r.torque[1] = ty[0];
     r.torque[2] = tz[0];
-    r.unused[0] = r.unused[1] = 0.0;
   }
   /// ContactStatus: open 0, sticking 1, slipping 2.
   static void store_status(std::uint8_t* status, int touching, int slipping) {

@@ -43,14 +43,15 @@ struct ContactCoefficients {
   Real rolling_lever;  ///< R* [m] (bead-wall: unused, the lever is r - delta/2)
 };
 
-/// What one bead of a candidate receives, one cache line per candidate and bead, so that the bead
-/// pass reads it as two vector loads (force[0..2], torque[0] | torque[1..2], unused). i_side[t]
+/// What one bead of a candidate receives: 48 bytes, which the bead pass reads as a 32-byte and a
+/// 16-byte load (force[0..2], torque[0] | torque[1..2]). Both sides of every candidate are written
+/// by the pair kernel and read back by the bead pass at every step, the largest part of the bytes
+/// a step moves per candidate; padding them to a 64-byte line would move a third more. i_side[t]
 /// holds the force and torque on i; j_side[j_slot[t]] holds the force on i and the torque on j
 /// negated, so that j subtracts both (an open candidate's +0 changes no bit).
-struct alignas(64) SideResult {
+struct alignas(16) SideResult {
   Real force[3];   ///< [N]
   Real torque[3];  ///< [N m]
-  Real unused[2];  ///< never read
 };
 
 /// The thin list's per-candidate data in structure-of-arrays form, candidate order, for the
