@@ -43,19 +43,20 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
   out.shift.resize(m);
   CandidateLanes& l = out.lanes;
   l.assign_zero(m);
+  l.box_x = s.box.lx();
+  l.box_z = s.box.lz();
   const std::size_t padded = l.padded_size();
   tbb::parallel_for(std::size_t(0), m, [&](std::size_t t) {
     const Index k = out.pair[t];
     const Index i = pairs.i[k], j = pairs.j[k];
     out.j[t] = j;
     out.shift[t] = s.box.image_code(p.position[i] - p.position[j]);
-    const Vec3& offset = s.box.image_offset(out.shift[t]);
     const ContactCoefficients cc =
         pair_coefficients(c, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
     l.i[t] = i;
     l.j[t] = j;
-    l.offset_x[t] = offset.x();
-    l.offset_z[t] = offset.z();
+    l.image_x[t] = std::int8_t(out.shift[t] / 3 - 1);  // PeriodicBox::image_code's layout
+    l.image_z[t] = std::int8_t(out.shift[t] % 3 - 1);
     l.radius_sum[t] = cc.radius_sum;
     l.normal[t] = cc.normal;
     l.damping[t] = cc.damping;

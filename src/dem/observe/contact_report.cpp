@@ -33,7 +33,7 @@ std::vector<ContactReportRow> contact_report(const DemState& s, const ContactCan
     if (lanes.status[t] == ContactStatus::open) continue;
     const Index i = lanes.i[t], j = lanes.j[t];
     // The same separation as the pair kernel: x_i - x_j plus j's periodic image offset.
-    const Vec3 d = p.position[i] - p.position[j] + Vec3(lanes.offset_x[t], 0.0, lanes.offset_z[t]);
+    const Vec3 d = p.position[i] - p.position[j] + Vec3(lanes.offset_x(t), 0.0, lanes.offset_z(t));
     const Real distance = d.norm();
     const SideResult& r = lanes.i_side[t];
     ContactReportRow row = split(i, Vec3(r.force[0], r.force[1], r.force[2]), d / distance,

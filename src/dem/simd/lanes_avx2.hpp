@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "dem/simd/pair_kernel_args.hpp"
 
@@ -29,6 +30,12 @@ struct Avx2Lanes {
   GS_LANES_INLINE static V zero() { return _mm256_setzero_pd(); }
   GS_LANES_INLINE static V set1(Real x) { return _mm256_set1_pd(x); }
   GS_LANES_INLINE static V load(const Real* p) { return _mm256_loadu_pd(p); }
+  /// Four small integers as doubles.
+  GS_LANES_INLINE static V load_small(const std::int8_t* p) {
+    std::int32_t bytes;
+    std::memcpy(&bytes, p, sizeof bytes);
+    return _mm256_cvtepi32_pd(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(bytes)));
+  }
   GS_LANES_INLINE static void store(Real* p, V v) { _mm256_storeu_pd(p, v); }
   GS_LANES_INLINE static V sqrt(V a) { return _mm256_sqrt_pd(a); }
   GS_LANES_INLINE static V min(V a, V b) { return _mm256_min_pd(a, b); }

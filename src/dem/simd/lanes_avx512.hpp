@@ -24,6 +24,11 @@ struct Avx512Lanes {
   [[gnu::always_inline]] static V zero() { return _mm512_setzero_pd(); }
   [[gnu::always_inline]] static V set1(Real x) { return _mm512_set1_pd(x); }
   [[gnu::always_inline]] static V load(const Real* p) { return _mm512_loadu_pd(p); }
+  /// Eight small integers as doubles.
+  [[gnu::always_inline]] static V load_small(const std::int8_t* p) {
+    return _mm512_cvtepi32_pd(
+        _mm256_cvtepi8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
+  }
   [[gnu::always_inline]] static void store(Real* p, V v) { _mm512_storeu_pd(p, v); }
   [[gnu::always_inline]] static V sqrt(V a) { return _mm512_sqrt_pd(a); }
   [[gnu::always_inline]] static V min(V a, V b) { return _mm512_min_pd(a, b); }

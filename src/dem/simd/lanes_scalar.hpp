@@ -32,6 +32,7 @@ struct ScalarLanes {
   static V zero() { return V{0.0, 0.0}; }
   static V set1(Real x) { return V{x, x}; }
   static V load(const Real* p) { return V{*p, *p}; }
+  static V load_small(const std::int8_t* p) { return V{Real(*p), Real(*p)}; }
   static void store(Real* p, V v) { *p = v[0]; }
   // A vector square root where the target has one: built lane by lane, the value would leave the
   // vector domain and the products using it could be fused differently.

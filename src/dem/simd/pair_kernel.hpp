@@ -75,8 +75,10 @@ inline PairKernelArgs pair_kernel_args(const ContactConstants& c, Real dt, Real 
   a.i = lanes.i.data();
   a.j = lanes.j.data();
   a.j_slot = lanes.j_slot.data();
-  a.offset_x = lanes.offset_x.data();
-  a.offset_z = lanes.offset_z.data();
+  a.image_x = lanes.image_x.data();
+  a.image_z = lanes.image_z.data();
+  a.box_x = lanes.box_x;
+  a.box_z = lanes.box_z;
   a.radius_sum = lanes.radius_sum.data();
   a.normal = lanes.normal.data();
   a.damping = lanes.damping.data();

@@ -32,7 +32,8 @@ struct PairKernelArgs {
   Real shear_to_normal = 0, tangential_damping_ratio = 0, friction = 0, rolling_friction = 0;
   const PairBead* beads = nullptr;
   const Index *i = nullptr, *j = nullptr, *j_slot = nullptr;
-  const Real *offset_x = nullptr, *offset_z = nullptr;
+  const std::int8_t *image_x = nullptr, *image_z = nullptr;
+  Real box_x = 0, box_z = 0;  ///< [m]
   const Real *radius_sum = nullptr, *normal = nullptr, *damping = nullptr;
   const Real* rolling_lever = nullptr;
   Real *xi_x = nullptr, *xi_y = nullptr, *xi_z = nullptr;

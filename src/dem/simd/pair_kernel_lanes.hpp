@@ -26,6 +26,7 @@ template <class L, class Model>
   constexpr std::size_t W = L::width;
   const V zero = L::zero(), half = L::set1(0.5), one = L::set1(1.0);
   const V v_limit = L::set1(a.overlap_limit);
+  const V box_x = L::set1(a.box_x), box_z = L::set1(a.box_z);
   const LawConstants<L> law = LawConstants<L>::broadcast(
       a.dt, a.shear_to_normal, a.tangential_damping_ratio, a.friction, a.rolling_friction);
   int fault_bits = 0;
@@ -51,8 +52,9 @@ template <class L, class Model>
     V r_i, r_j;
     L::load_rows(row_i, 0, x_i.x, x_i.y, x_i.z, r_i);
     L::load_rows(row_j, 0, x_j.x, x_j.y, x_j.z, r_j);
-    const V3 d = {(x_i.x - x_j.x) + L::load(a.offset_x + t), (x_i.y - x_j.y) + zero,
-                  (x_i.z - x_j.z) + L::load(a.offset_z + t)};
+    // The image offset is exact (-L, +0 or L), so a fused multiply-add gives the same bits.
+    const V3 d = {(x_i.x - x_j.x) + L::load_small(a.image_x + t) * box_x, (x_i.y - x_j.y) + zero,
+                  (x_i.z - x_j.z) + L::load_small(a.image_z + t) * box_z};
     const V dist_sq = dot3(d, d);
     const V radius_sum = L::load(a.radius_sum + t);
     // Not (>=), unordered true: a NaN distance counts as touching, as in the scalar pass.

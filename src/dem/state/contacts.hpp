@@ -64,7 +64,14 @@ struct CandidateLanes {
   static constexpr std::size_t kLanes = 8;
 
   std::vector<Index> i, j;
-  std::vector<Real> offset_x, offset_z;  ///< periodic image offset of j [m] (its y part is 0)
+  /// j's periodic image in box lengths (-1, 0 or 1): the offset added to x_i - x_j is
+  /// image_x box_x in x and image_z box_z in z (its y part is 0). One byte each instead of a
+  /// double offset, since the pair pass streams these arrays at every step.
+  std::vector<std::int8_t> image_x, image_z;
+  Real box_x = 0, box_z = 0;  ///< the periodic box's lengths [m]
+  /// The image offset of candidate t [m], as the pair pass computes it (exact: -L, +0 or L).
+  Real offset_x(std::size_t t) const { return Real(image_x[t]) * box_x; }
+  Real offset_z(std::size_t t) const { return Real(image_z[t]) * box_z; }
   std::vector<Real> radius_sum, normal, damping, rolling_lever;  ///< see ContactCoefficients
   /// Working copy of the pair's history xi [m] and status, loaded from PairContacts when the list
   /// is built and stored back by the stepper (Stepper::store_pair_history), so that PairContacts
@@ -86,8 +93,8 @@ struct CandidateLanes {
   void assign_zero(std::size_t candidates) {
     const std::size_t padded = (candidates + kLanes - 1) / kLanes * kLanes;
     for (auto* v : {&i, &j}) v->assign(padded, 0);
-    for (auto* v : {&offset_x, &offset_z, &radius_sum, &normal, &damping, &rolling_lever, &xi_x,
-                    &xi_y, &xi_z})
+    for (auto* v : {&image_x, &image_z}) v->assign(padded, 0);
+    for (auto* v : {&radius_sum, &normal, &damping, &rolling_lever, &xi_x, &xi_y, &xi_z})
       v->assign(padded, 0.0);
     i_side.assign(padded, SideResult{});
     j_side.assign(padded, SideResult{});

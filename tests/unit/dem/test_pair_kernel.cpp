@@ -52,10 +52,13 @@ Scene make_scene(const ContactConstants& c, std::size_t candidates, std::uint64_
   l.j_slot.resize(padded);
   for (std::size_t t = 0; t < padded; ++t)
     l.j_slot[t] = Index(t < candidates ? candidates - 1 - t : t);
+  const Real lx = 2e-3, lz = 3e-3;
+  l.box_x = lx;
+  l.box_z = lz;
   for (std::size_t t = 0; t < candidates; ++t) {
     const Index i = Index(2 * t), j = Index(2 * t + 1);
-    const Real lx = 2e-3, lz = 3e-3;
-    const Real ox = (t % 3 == 0) ? lx : 0.0, oz = (t % 5 == 0) ? -lz : 0.0;
+    const std::int8_t image_x = t % 3 == 0 ? 1 : 0, image_z = t % 5 == 0 ? -1 : 0;
+    const Real ox = image_x * lx, oz = image_z * lz;
     const Vec3 dir = Vec3(u(), u(), u()).normalized();
     // Negative: overlap up to 3 um; positive: open. Overlaps below 0.1 um are avoided: there a
     // rounding of |d| (about 1e-16 (r_i + r_j)) alone moves the force by more than 1e-12
@@ -68,8 +71,8 @@ Scene make_scene(const ContactConstants& c, std::size_t candidates, std::uint64_
         pair_coefficients(c, s.radius[i], s.radius[j], s.mass[i], s.mass[j]);
     l.i[t] = i;
     l.j[t] = j;
-    l.offset_x[t] = ox;
-    l.offset_z[t] = oz;
+    l.image_x[t] = image_x;
+    l.image_z[t] = image_z;
     l.radius_sum[t] = cc.radius_sum;
     l.normal[t] = cc.normal;
     l.damping[t] = cc.damping;
@@ -119,7 +122,7 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
   for (std::size_t t = 0; t < candidates; ++t) {
     const CandidateLanes& l = scene.lanes;
     const Index i = l.i[t], j = l.j[t];
-    const Vec3 d = scene.position[i] - scene.position[j] + Vec3(l.offset_x[t], 0, l.offset_z[t]);
+    const Vec3 d = scene.position[i] - scene.position[j] + Vec3(l.offset_x(t), 0, l.offset_z(t));
     xi[t] = Vec3(l.xi_x[t], l.xi_y[t], l.xi_z[t]);
     if (d.norm() >= l.radius_sum[t]) {
       force[t] = torque_i[t] = torque_j[t] = Vec3::Zero();
