@@ -69,7 +69,7 @@ struct DisplacementMax {
   }
 };
 
-/// A result record's two rows: lo = (force, torque.x), hi = (torque.y, torque.z, unused).
+/// A result record's two rows: lo = (force, torque.x), hi = (torque.y, torque.z, 0, 0).
 [[gnu::always_inline]] inline void load_side(const SideResult& r, Row& lo, Row& hi) {
   const Real* record = reinterpret_cast<const Real*>(&r);
   std::memcpy(&lo, record, sizeof lo);

@@ -11,10 +11,7 @@ namespace gs::dem {
 class PeriodicBox {
  public:
   PeriodicBox() : PeriodicBox(1e-2, 1e-2) {}
-  PeriodicBox(Real lx, Real lz) : lx_(lx), lz_(lz), inv_lx_(1.0 / lx), inv_lz_(1.0 / lz) {
-    for (int sx = -1; sx <= 1; ++sx)
-      for (int sz = -1; sz <= 1; ++sz) offsets_[(sx + 1) * 3 + sz + 1] = Vec3(sx * lx, 0, sz * lz);
-  }
+  PeriodicBox(Real lx, Real lz) : lx_(lx), lz_(lz), inv_lx_(1.0 / lx), inv_lz_(1.0 / lz) {}
 
   Real lx() const { return lx_; }  ///< [m]
   Real lz() const { return lz_; }  ///< [m]
@@ -28,15 +25,16 @@ class PeriodicBox {
     return d;
   }
 
-  /// Code in [0, 9) of the periodic image that makes d = x_i - x_j + image_offset(code) the
-  /// minimum image of the separation d (stable between rebuilds of a list, since beads move less
-  /// than half a box in that time).
-  std::uint8_t image_code(const Vec3& d) const {
-    const int sx = -static_cast<int>(std::nearbyint(d.x() * inv_lx_));
-    const int sz = -static_cast<int>(std::nearbyint(d.z() * inv_lz_));
-    return static_cast<std::uint8_t>((sx + 1) * 3 + sz + 1);
+  /// The periodic image, in box lengths (-1, 0 or 1), that makes d + (x lx, 0, z lz) the minimum
+  /// image of the separation d = x_i - x_j (stable between rebuilds of a list, since beads move
+  /// less than half a box in that time).
+  struct Image {
+    std::int8_t x, z;
+  };
+  Image image_of(const Vec3& d) const {
+    return {static_cast<std::int8_t>(-std::nearbyint(d.x() * inv_lx_)),
+            static_cast<std::int8_t>(-std::nearbyint(d.z() * inv_lz_))};
   }
-  const Vec3& image_offset(std::uint8_t code) const { return offsets_[code]; }
 
   /// Number of box lengths to subtract to bring x into [0, lx) (same for z).
   int wrap_count_x(Real x) const { return static_cast<int>(std::floor(x * inv_lx_)); }
@@ -44,7 +42,6 @@ class PeriodicBox {
 
  private:
   Real lx_, lz_, inv_lx_, inv_lz_;
-  Vec3 offsets_[9];
 };
 
 }  // namespace gs::dem

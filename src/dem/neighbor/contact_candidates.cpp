@@ -40,7 +40,6 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
   out.first_of.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) out.first_of[i + 1] = out.first_of[i] + count[i];
   out.j.resize(m);
-  out.shift.resize(m);
   CandidateLanes& l = out.lanes;
   l.assign_zero(m);
   l.box_x = s.box.lx();
@@ -50,13 +49,13 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
     const Index k = out.pair[t];
     const Index i = pairs.i[k], j = pairs.j[k];
     out.j[t] = j;
-    out.shift[t] = s.box.image_code(p.position[i] - p.position[j]);
+    const PeriodicBox::Image image = s.box.image_of(p.position[i] - p.position[j]);
     const ContactCoefficients cc =
         pair_coefficients(c, p.radius[i], p.radius[j], p.mass[i], p.mass[j]);
     l.i[t] = i;
     l.j[t] = j;
-    l.image_x[t] = std::int8_t(out.shift[t] / 3 - 1);  // PeriodicBox::image_code's layout
-    l.image_z[t] = std::int8_t(out.shift[t] % 3 - 1);
+    l.image_x[t] = image.x;
+    l.image_z[t] = image.z;
     l.radius_sum[t] = cc.radius_sum;
     l.normal[t] = cc.normal;
     l.damping[t] = cc.damping;

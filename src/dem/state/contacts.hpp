@@ -103,10 +103,9 @@ struct CandidateLanes {
 };
 
 struct ContactCandidates {
-  std::vector<Index> pair;          ///< index into PairContacts, increasing
-  std::vector<Index> j;             ///< partner of the pair's i
-  std::vector<std::uint8_t> shift;  ///< periodic image of j, see PeriodicBox::image_offset
-  CandidateLanes lanes;             ///< per-candidate constants, history and results
+  std::vector<Index> pair;  ///< index into PairContacts, increasing
+  std::vector<Index> j;     ///< partner of the pair's i
+  CandidateLanes lanes;     ///< per-candidate constants, history and results
   /// first_of[p] .. first_of[p+1]: candidates whose i is p; as_j_start/as_j: candidates whose j is
   /// p, in increasing order. These fix the order of every bead's force sum, which is what makes
   /// results independent of the thread count.

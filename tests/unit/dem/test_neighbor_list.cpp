@@ -100,7 +100,7 @@ TEST_P(NeighborList, EqualsBruteForcePairsWithPeriodicImages) {
       EXPECT_EQ(pc.i[cand.pair[t]], Index(b));
       EXPECT_EQ(pc.j[cand.pair[t]], cand.j[t]);
       const Vec3 d = s.particles.position[b] - s.particles.position[cand.j[t]] +
-                     s.box.image_offset(cand.shift[t]);
+                     Vec3(cand.lanes.offset_x(t), 0, cand.lanes.offset_z(t));
       EXPECT_NEAR((d - s.box.minimum_image(d)).norm(), 0.0, 1e-15);
     }
     for (Index e = cand.as_j_start[b]; e < cand.as_j_start[b + 1]; ++e)
