@@ -154,6 +154,13 @@ int run_bench(const RunOptions& o) {
       "drift) %.1f %%, separate drift (a run's first step) %.1f %%, neighbour search %.1f %%\n",
       100 * pair_share * t.forces / total, 100 * (1 - pair_share) * t.forces / total,
       100 * t.integrate / total, 100 * t.neighbor / total);
+  // Where more threads lose: the share of the force passes' wall time x threads that the thread
+  // runs spent working (the rest is waiting for the slower run and the pass's start and end).
+  if (o.threads > 1 && t.forces > 0)
+    std::printf(
+        "  thread runs busy %.1f %% of the force passes (x %d threads), passes %.1f %% of "
+        "the wall time\n",
+        100 * t.force_runs_thread / (o.threads * t.forces), o.threads, 100 * t.forces / seconds);
   std::printf("  ns per contact-update %.2f, ns per neighbour pair %.2f\n",
               1e9 * seconds / (double(o.steps) * contacts),
               1e9 * seconds / (double(o.steps) * double(s.pairs.size())));
