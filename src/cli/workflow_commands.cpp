@@ -27,9 +27,7 @@ struct Options {
   std::vector<std::string> workflows;
   std::string cache = "grainsweep-cache";
   std::string to;
-  // Bead-steps/s per core: the demo ran at about 4.9e6 on 2 loaded cores, `grainsweep bench run`
-  // gives 5.9e6 on the 4100-bead packing.
-  double rate = 5e6;
+  double rate = 0;  ///< bead-steps/s per core; 0: measured from the cache (print_status)
   int threads = 0;
   bool wait = false;
   bool dry_run = false;
@@ -106,11 +104,14 @@ void add_workflow_commands(CLI::App& app) {
       "status", "Every node of a campaign with its cache state, key and estimated DEM cost");
   add_workflow_argument(s, opt->workflow, "Workflow JSON (default: the embedded demo)");
   add_cache_option(s, opt->cache);
-  s->add_option("--rate", opt->rate, "Bead-steps per second per core for the time estimate")
-      ->capture_default_str()
+  s->add_option("--rate", opt->rate,
+                "Bead-steps per second per core for the time estimate (default: the rate the "
+                "campaign's cached DEM nodes ran at, else 2e7)")
       ->check(positive_real("a rate", "bead-steps/s", 1e15));
-  s->add_option("--threads,-j", opt->threads, "Threads for the wall-time estimate")
-      ->check(thread_count());
+  // Only an estimate: any count of threads or cluster jobs, not just this machine's.
+  s->add_option("--threads,-j", opt->threads,
+                "Threads or cluster jobs of one CPU for the wall-time estimate")
+      ->check(integer_in(1, 1000000, "a count of threads or jobs"));
   s->callback([opt] { status(*opt); });
 
   CLI::App* e = app.add_subcommand(

@@ -114,6 +114,7 @@ NodeReport compute_node(const Campaign& c, std::size_t k, CacheStore& store,
                   {"inputs", input_keys},
                   {"created_utc", utc_now()},
                   {"wall_seconds", r.wall_seconds},
+                  {"threads", dem ? opt.threads : 1},
                   {"dem_steps", r.steps},
                   {"resumed", r.resumed}});
     store.remove_partial(node.key);

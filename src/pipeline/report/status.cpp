@@ -44,6 +44,16 @@ CampaignStatus campaign_status(const Campaign& c, const CacheStore& store) {
     const CacheStore::Check check = store.exists() ? store.check(node.key) : CacheStore::Check{};
     if (check.state == CacheStore::State::valid) {
       st.state = NodeState::cached;
+      if (node.dem()) {
+        const nlohmann::json m = store.manifest(node.key);
+        const double wall = m.value("wall_seconds", 0.0);
+        const std::int64_t steps = m.value("dem_steps", std::int64_t(0));
+        if (!m.value("resumed", false) && wall > 0 && steps > 0) {
+          s.measured_bead_steps += steps * node.beads;
+          s.measured_core_seconds += wall * m.value("threads", 1);
+          ++s.measured_nodes;
+        }
+      }
     } else if (check.state == CacheStore::State::corrupt) {
       st.state = NodeState::corrupt;
       st.detail = check.problem + " (it will be recomputed)";
@@ -79,6 +89,16 @@ void print_status(std::FILE* out, const Campaign& c, const CampaignStatus& s, do
                  n.dem() ? format_count(n.estimated_steps).c_str() : "-", n.label.c_str(),
                  st.detail.empty() ? "" : "  -- ", st.detail.c_str());
   }
+  std::string rate_source = "as given";
+  if (rate <= 0) {
+    if (s.measured_core_seconds > 0) {
+      rate = double(s.measured_bead_steps) / s.measured_core_seconds;
+      rate_source = msg("as measured over the ", s.measured_nodes, " computed DEM nodes");
+    } else {
+      rate = kDefaultBeadStepRate;
+      rate_source = "assumed: no DEM node computed yet";
+    }
+  }
   const double core_seconds = double(s.total_bead_steps) / rate;
   const double remaining = double(s.remaining_bead_steps) / rate;
   std::fprintf(out,
@@ -96,10 +116,12 @@ void print_status(std::FILE* out, const Campaign& c, const CampaignStatus& s, do
   };
   std::fprintf(out,
                "total: %s DEM steps, %s bead-steps, about %s core-hours (%s on %d threads) at "
-               "%.3g bead-steps/s per core; still to run: %s DEM steps, about %s core-hours\n",
+               "%.3g bead-steps/s per core (%s); still to run: %s DEM steps, about %s "
+               "core-hours\n",
                format_count(s.total_steps).c_str(), format_count(s.total_bead_steps).c_str(),
                hours(core_seconds).c_str(), format_duration(core_seconds / threads).c_str(),
-               threads, rate, format_count(s.remaining_steps).c_str(), hours(remaining).c_str());
+               threads, rate, rate_source.c_str(), format_count(s.remaining_steps).c_str(),
+               hours(remaining).c_str());
   const double chain = double(s.remaining_chain_bead_steps) / rate;
   std::fprintf(out,
                "wall time still to run on %d threads, or %d cluster jobs of one CPU: about %s; "

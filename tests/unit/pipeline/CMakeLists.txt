@@ -21,6 +21,7 @@ grainsweep_add_test(NAME test_pipeline LABEL unit LIBS grainsweep_pipeline SOURC
   test_slurm_coordinator.cpp
   test_sweep_records.cpp
   test_protocol_command.cpp
+  test_status.cpp
   test_checkpoint_kernel.cpp
 )
 # The resume tests run the real binary as a child process.
