@@ -9,6 +9,7 @@ add_library(grainsweep_analysis STATIC
   steady_state.cpp
   spectrum.cpp
   peaks.cpp
+  onset.cpp
   mode_tracking.cpp
   softening.cpp
   hertz_scaling.cpp

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 
+#include "analysis/onset.hpp"
 #include "core/error.hpp"
 #include "io/atomic_write.hpp"
 #include "pipeline/embedded_plot_script.hpp"
@@ -90,6 +91,17 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
   const auto& so = s.column("omega");
   const auto& sz = s.column("coordination");
   const auto& sr = s.column("slipping_ratio");
+  // The spectrum by increasing omega, for the onsets.
+  std::vector<std::size_t> order(so.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return so[a] < so[b]; });
+  std::vector<double> grid_omega, grid_strain;
+  for (std::size_t j : order) {
+    grid_omega.push_back(so[j]);
+    grid_strain.push_back(s.column("local_strain")[j]);
+  }
+  std::size_t previous_top = 0;
   const ColumnTable& t = pk.table("peaks");
   const auto& om = t.column("omega");
   for (std::size_t k = 0; k < om.size(); ++k) {
@@ -105,6 +117,22 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
       if (std::abs(so[j] - m.omega) < std::abs(so[best] - m.omega)) best = j;
     m.coordination = so.empty() ? kNaN : sz[best];
     m.slipping_ratio = so.empty() ? kNaN : sr[best];
+    m.onset = kNaN;
+    if (!grid_omega.empty()) {
+      // The grid maximum at this peak: from its nearest step, uphill.
+      std::size_t top = std::size_t(
+          std::lower_bound(grid_omega.begin(), grid_omega.end(), so[best]) - grid_omega.begin());
+      for (bool moved = true; moved;) {
+        moved = false;
+        if (top + 1 < grid_strain.size() && grid_strain[top + 1] > grid_strain[top])
+          ++top, moved = true;
+        else if (top > previous_top && grid_strain[top - 1] > grid_strain[top])
+          --top, moved = true;
+      }
+      m.onset =
+          analysis::resonance_onset(grid_omega, grid_strain, std::min(previous_top, top), top);
+      previous_top = top;
+    }
     r.peaks.push_back(m);
   }
   return r;
@@ -174,9 +202,10 @@ AccuracyComparison compare_sweeps(const Campaign& c, const CacheStore& store, in
         row.var = *best;
         row.omega_error = (best->omega - row.ref.omega) / row.ref.omega;
         row.strain_error = (best->local_strain - row.ref.local_strain) / row.ref.local_strain;
+        row.onset_error = (best->onset - row.ref.onset) / row.ref.onset;
       } else {
-        row.var = {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, false};
-        row.omega_error = row.strain_error = kNaN;
+        row.var = {kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, kNaN, false};
+        row.omega_error = row.strain_error = row.onset_error = kNaN;
         out.notes.push_back(msg(vn.label, ": no peak to compare with mode ", mode));
       }
       out.rows.push_back(row);
@@ -205,6 +234,9 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
                 "local_strain",
                 "local_strain_uncertainty",
                 "local_strain_error",
+                "onset_ref_rad_s",
+                "onset_rad_s",
+                "onset_error",
                 "q_ref",
                 "q",
                 "coordination_ref",
@@ -243,6 +275,9 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
              n(r.var.local_strain),
              n(r.var.local_strain_uncertainty),
              n(r.strain_error),
+             n(r.ref.onset),
+             n(r.var.onset),
+             n(r.onset_error),
              n(r.ref.q_factor),
              n(r.var.q_factor),
              n(r.ref.coordination),
@@ -265,22 +300,23 @@ void write_accuracy_tables(const AccuracyComparison& c, const std::string& dir) 
 
   std::string md =
       "| reference | variant | sigma [Pa] | eps_drive | mode | omega_ref [rad/s] | omega [rad/s] "
-      "| omega error | eps_local error | ref eps_local 1 sigma | Z_c ref / var | SCR ref / var | "
-      "steps ref / var | sim. time ratio | DEM-step ratio "
-      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| omega error | eps_local error | onset error | ref eps_local 1 sigma | Z_c ref / var | "
+      "SCR ref / var | steps ref / var | sim. time ratio | DEM-step ratio "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char line[640];
   for (const AccuracyRow& r : c.rows) {
-    std::snprintf(line, sizeof line,
-                  "| %s | %s | %.4g | %.3g | %d | %.5g ± %.2g | %.5g ± %.2g | %+.2f %% | %+.2f %% "
-                  "| %.2f %% | %.3f / %.3f | %.3f / %.3f | %lld / %lld | %.1f | %.1f |\n",
-                  r.reference.c_str(), r.variant.c_str(), r.stress, r.drive_strain, r.mode + 1,
-                  r.ref.omega, r.ref.omega_uncertainty, r.var.omega, r.var.omega_uncertainty,
-                  100 * r.omega_error, 100 * r.strain_error,
-                  100 * r.ref.local_strain_uncertainty / r.ref.local_strain, r.ref.coordination,
-                  r.var.coordination, r.ref.slipping_ratio, r.var.slipping_ratio,
-                  static_cast<long long>(r.ref_cost.executed_steps),
-                  static_cast<long long>(r.var_cost.executed_steps), r.simulated_time_ratio,
-                  r.dem_step_ratio);
+    std::snprintf(
+        line, sizeof line,
+        "| %s | %s | %.4g | %.3g | %d | %.5g ± %.2g | %.5g ± %.2g | %+.2f %% | %+.2f %% "
+        "| %+.2f %% | %.2f %% | %.3f / %.3f | %.3f / %.3f | %lld / %lld | %.1f | %.1f |\n",
+        r.reference.c_str(), r.variant.c_str(), r.stress, r.drive_strain, r.mode + 1, r.ref.omega,
+        r.ref.omega_uncertainty, r.var.omega, r.var.omega_uncertainty, 100 * r.omega_error,
+        100 * r.strain_error, 100 * r.onset_error,
+        100 * r.ref.local_strain_uncertainty / r.ref.local_strain, r.ref.coordination,
+        r.var.coordination, r.ref.slipping_ratio, r.var.slipping_ratio,
+        static_cast<long long>(r.ref_cost.executed_steps),
+        static_cast<long long>(r.var_cost.executed_steps), r.simulated_time_ratio,
+        r.dem_step_ratio);
     md += line;
   }
   for (const std::string& note : c.notes) md += "\n- " + note;

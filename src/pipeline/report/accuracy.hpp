@@ -19,6 +19,10 @@ struct SweepMeasurement {
   double local_strain_uncertainty = 0;          ///< its 1 sigma from the cubic fit
   double q_factor = 0;                          ///< NaN when the half-power width is unresolved
   double coordination = 0, slipping_ratio = 0;  ///< <Z_c>, <SCR> at the step nearest the peak
+  /// Where the upward sweep first reaches 0.8 of the grid maximum at the peak, from the lowest
+  /// step since the peak before (analysis/onset.hpp) [rad/s]: the measure a softened plateau
+  /// defines, whose highest point does not stay put.
+  double onset = 0;
   bool refined = true;  ///< the cubic placed the peak (else omega is a grid point)
 };
 
@@ -37,8 +41,8 @@ struct AccuracyRow {
   double stress = 0, amplitude = 0, friction = 0, drive_strain = 0;
   int mode = 0;  ///< index of the reference's peak, by increasing frequency
   SweepMeasurement ref, var;
-  bool matched = false;                      ///< the variant found a peak for this mode
-  double omega_error = 0, strain_error = 0;  ///< relative to the reference
+  bool matched = false;  ///< the variant found a peak for this mode
+  double omega_error = 0, strain_error = 0, onset_error = 0;  ///< relative to the reference
   SweepCost ref_cost, var_cost;
   double simulated_time_ratio = 0;  ///< reference over variant
   /// DEM steps of the reference over the variant's: the work saved, which a larger time step

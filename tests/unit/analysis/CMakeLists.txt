@@ -6,6 +6,7 @@ grainsweep_add_test(NAME test_analysis LABEL unit LIBS grainsweep_analysis SOURC
   test_steady_state.cpp
   test_spectrum.cpp
   test_peaks.cpp
+  test_onset.cpp
   test_mode_tracking.cpp
   test_softening.cpp
   test_hertz_scaling.cpp

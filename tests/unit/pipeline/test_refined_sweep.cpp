@@ -149,6 +149,9 @@ TEST(RefinedSweep, BenchAccuracyComparesTheVariantWithItsReference) {
   const std::string csv = test::read_file(dir + "/out/accuracy.csv");
   EXPECT_EQ(csv.rfind("reference,variant,", 0), 0u) << csv;
   EXPECT_NE(csv.find("\ntiny,controlled,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",local_strain_error,onset_ref_rad_s,onset_rad_s,onset_error,"),
+            std::string::npos)
+      << csv;
   EXPECT_TRUE(fs::exists(dir + "/out/accuracy.md"));
 }
 
