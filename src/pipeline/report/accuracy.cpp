@@ -91,6 +91,7 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
   const auto& so = s.column("omega");
   const auto& sz = s.column("coordination");
   const auto& sr = s.column("slipping_ratio");
+  const auto& sl = s.column("local_strain");
   // The spectrum by increasing omega, for the onsets.
   std::vector<std::size_t> order(so.size());
   for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
@@ -99,7 +100,7 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
   std::vector<double> grid_omega, grid_strain;
   for (std::size_t j : order) {
     grid_omega.push_back(so[j]);
-    grid_strain.push_back(s.column("local_strain")[j]);
+    grid_strain.push_back(sl[j]);
   }
   std::size_t previous_top = 0;
   const ColumnTable& t = pk.table("peaks");
