@@ -5,27 +5,31 @@ usage: scripts/spectra_overlay.py [--from OMEGA] [--to OMEGA] EXPORT OUT_STEM [S
 
 EXPORT is a `grainsweep export` folder; its steps.csv holds every frequency step of every sweep
 (omega_rad_s, local_strain, stress_Pa, sweep); --from and --to keep only the steps in that band
-of omega [rad/s] (a window around one resonance of a longer sweep). Draws the named sweeps (all of them when none is
-named), one panel per stress, each curve's highest point marked, to OUT_STEM.png and
-OUT_STEM.svg. Writes OUT_STEM.csv too: per sweep and stress, the highest grid point (omega,
-epsilon_local) and the onset, the first frequency at which the upward sweep reaches
-ONSET_FRACTION (0.8) of that height (linear between grid points). Used for the softened regime's
-floor in docs/accuracy.md, where the reference, the same plan on a grid shifted by half a step,
-the plan at half the drive per step and the error-controlled plan are drawn together.
+of omega [rad/s] (a window around one resonance of a longer sweep). Draws the named sweeps (all
+of them when none is named), one panel per stress, each curve's highest point marked, to
+OUT_STEM.png and OUT_STEM.svg. Writes OUT_STEM.csv too: per sweep and stress, the highest grid
+point (omega, epsilon_local) and the onset there as `grainsweep bench accuracy` defines it
+(analysis/onset.hpp, ONSET_FRACTION 0.8), for exports whose cache is gone. Used for the softened
+regime's floor in docs/accuracy.md, where the reference, the same plan on a grid shifted by half
+a step, the plan at half the drive per step and the error-controlled plan are drawn together.
 """
 
 ONSET_FRACTION = 0.8
 
 
 def onset(points, fraction):
-    """First omega of the upward sweep at which epsilon_local reaches fraction x its maximum."""
-    threshold = fraction * max(e for _, e in points)
-    if points[0][1] >= threshold:
-        return points[0][0]
-    for (o0, e0), (o1, e1) in zip(points, points[1:]):
-        if e0 < threshold <= e1:
-            return o0 + (threshold - e0) / (e1 - e0) * (o1 - o0)
-    return float("nan")
+    """analysis::resonance_onset from the window's start to its highest point: from the lowest
+    point before the top, going up, the first omega at which epsilon_local reaches fraction x the
+    top (linear between grid points)."""
+    top = max(range(len(points)), key=lambda k: points[k][1])
+    low = min(range(top + 1), key=lambda k: points[k][1])
+    level = fraction * points[top][1]
+    if points[low][1] >= level:
+        return points[low][0]
+    for (o0, e0), (o1, e1) in zip(points[low:top], points[low + 1 : top + 1]):
+        if e0 < level <= e1:
+            return o0 + (level - e0) / (e1 - e0) * (o1 - o0)
+    return points[top][0]
 
 
 def write_summary(curves, path):

@@ -9,6 +9,7 @@
 #include "cli/common_options.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/subcommand.hpp"
+#include "core/error.hpp"
 #include "pipeline/exec/console_observer.hpp"
 #include "pipeline/exec/executor.hpp"
 #include "pipeline/report/export.hpp"
@@ -105,8 +106,9 @@ void add_workflow_commands(CLI::App& app) {
   add_workflow_argument(s, opt->workflow, "Workflow JSON (default: the embedded demo)");
   add_cache_option(s, opt->cache);
   s->add_option("--rate", opt->rate,
-                "Bead-steps per second per core for the time estimate (default: the rate the "
-                "campaign's cached DEM nodes ran at, else 2e7)")
+                msg("Bead-steps per second per core for the time estimate (default: the rate the "
+                    "campaign's cached DEM nodes ran at, else ",
+                    pipeline::kDefaultBeadStepRate, ")"))
       ->check(positive_real("a rate", "bead-steps/s", 1e15));
   // Only an estimate: any count of threads or cluster jobs, not just this machine's.
   s->add_option("--threads,-j", opt->threads,

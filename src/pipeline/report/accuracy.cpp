@@ -91,17 +91,7 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
   const auto& so = s.column("omega");
   const auto& sz = s.column("coordination");
   const auto& sr = s.column("slipping_ratio");
-  const auto& sl = s.column("local_strain");
-  // The spectrum by increasing omega, for the onsets.
-  std::vector<std::size_t> order(so.size());
-  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return so[a] < so[b]; });
-  std::vector<double> grid_omega, grid_strain;
-  for (std::size_t j : order) {
-    grid_omega.push_back(so[j]);
-    grid_strain.push_back(sl[j]);
-  }
+  const auto& sl = s.column("local_strain");  // by increasing omega (analysis::build_spectrum)
   std::size_t previous_top = 0;
   const ColumnTable& t = pk.table("peaks");
   const auto& om = t.column("omega");
@@ -119,19 +109,17 @@ SweepResult measure(const Campaign& c, const CacheStore& store, std::size_t swee
     m.coordination = so.empty() ? kNaN : sz[best];
     m.slipping_ratio = so.empty() ? kNaN : sr[best];
     m.onset = kNaN;
-    if (!grid_omega.empty()) {
+    if (!so.empty()) {
       // The grid maximum at this peak: from its nearest step, uphill.
-      std::size_t top = std::size_t(
-          std::lower_bound(grid_omega.begin(), grid_omega.end(), so[best]) - grid_omega.begin());
+      std::size_t top = best;
       for (bool moved = true; moved;) {
         moved = false;
-        if (top + 1 < grid_strain.size() && grid_strain[top + 1] > grid_strain[top])
+        if (top + 1 < sl.size() && sl[top + 1] > sl[top])
           ++top, moved = true;
-        else if (top > previous_top && grid_strain[top - 1] > grid_strain[top])
+        else if (top > previous_top && sl[top - 1] > sl[top])
           --top, moved = true;
       }
-      m.onset =
-          analysis::resonance_onset(grid_omega, grid_strain, std::min(previous_top, top), top);
+      m.onset = analysis::resonance_onset(so, sl, std::min(previous_top, top), top);
       previous_top = top;
     }
     r.peaks.push_back(m);
