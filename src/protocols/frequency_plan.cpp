@@ -1,8 +1,10 @@
 #include "protocols/frequency_plan.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
+#include "analysis/onset.hpp"
 #include "core/error.hpp"
 
 namespace gs::protocols {
@@ -19,6 +21,18 @@ FrequencyPlan::FrequencyPlan(std::vector<Real> grid, RefinementSettings settings
     throw InputError(
         "refinement needs factor >= 2, max_levels >= 1, half_width >= 1 and a "
         "positive tolerance");
+}
+
+std::optional<double> peak_onset(std::span<const double> omega, std::span<const double> y,
+                                 const analysis::Peak& peak) {
+  const std::size_t top = peak.grid_index;
+  std::size_t base = top;
+  while (base > 0 && y[base - 1] <= y[top]) --base;
+  std::size_t low = base;
+  for (std::size_t k = base; k <= top; ++k)
+    if (y[k] < y[low]) low = k;
+  if (!(y[low] < analysis::kOnsetFraction * y[top])) return std::nullopt;
+  return analysis::resonance_onset(omega, y, base, top);
 }
 
 std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
@@ -38,6 +52,7 @@ std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
   } else {
     for (const RefinedRange& r : previous) {
       const analysis::Peak* highest = nullptr;
+      if (!r.peak) continue;
       for (const analysis::Peak& p : search.peaks)
         if (p.grid_omega > r.lo && p.grid_omega <= r.hi &&
             (!highest || p.grid_height > highest->grid_height))
@@ -49,21 +64,51 @@ std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
 
   struct Span {
     double lo, hi, step;
+    bool peak, onset;
   };
   std::vector<Span> spans;
+  // The local step around grid index i (the mean of its two neighbouring intervals).
+  const auto local_step_at = [&](std::size_t i) {
+    const std::size_t a = i > 0 ? i - 1 : 0, b = std::min(n - 1, i + 1);
+    return (omega[b] - omega[a]) / double(b - a);
+  };
+  if (s.onset) {
+    // Onsets worth following: every peak's on the first pass, then those inside the previous
+    // pass's onset ranges.
+    std::vector<double> onsets;
+    for (const analysis::Peak& p : search.peaks) {
+      const std::optional<double> onset = peak_onset(omega, local_strain, p);
+      if (!onset) continue;
+      bool follow = previous.empty();
+      for (const RefinedRange& r : previous)
+        if (r.onset && *onset > r.lo && *onset <= r.hi) follow = true;
+      if (follow && std::find(onsets.begin(), onsets.end(), *onset) == onsets.end())
+        onsets.push_back(*onset);
+    }
+    for (double onset : onsets) {
+      std::size_t i = 0;  // the grid point nearest the onset
+      for (std::size_t k = 1; k < n; ++k)
+        if (std::abs(omega[k] - onset) < std::abs(omega[i] - onset)) i = k;
+      const double local_step = local_step_at(i);
+      if (local_step <= s.tolerance * onset) continue;
+      const double fine = local_step / s.factor;
+      if (!(fine > 1e-9 * onset)) continue;
+      spans.push_back({onset - s.half_width * local_step, onset + s.half_width * local_step, fine,
+                       false, true});
+    }
+  }
   for (const analysis::Peak* candidate : candidates) {
     const analysis::Peak& p = *candidate;
     if (p.refined && p.fit_points >= std::size_t(s.min_fit_points) &&
         p.omega_uncertainty <= s.tolerance * p.omega)
       continue;
-    const std::size_t i = p.grid_index;
-    const std::size_t a = i > 0 ? i - 1 : 0, b = std::min(n - 1, i + 1);
-    const double local_step = (omega[b] - omega[a]) / double(b - a);
+    const double local_step = local_step_at(p.grid_index);
     const double centre = p.refined ? p.omega : p.grid_omega;
     const double fine = local_step / s.factor;
     // A step finer than the frequency's rounding cannot be resolved by any sweep.
     if (!(fine > 1e-9 * centre)) continue;
-    spans.push_back({centre - s.half_width * local_step, centre + s.half_width * local_step, fine});
+    spans.push_back({centre - s.half_width * local_step, centre + s.half_width * local_step, fine,
+                     true, false});
   }
   std::sort(spans.begin(), spans.end(), [](const Span& x, const Span& y) { return x.lo < y.lo; });
   std::vector<Span> merged;
@@ -71,6 +116,8 @@ std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
     if (!merged.empty() && sp.lo <= merged.back().hi) {
       merged.back().hi = std::max(merged.back().hi, sp.hi);
       merged.back().step = std::min(merged.back().step, sp.step);
+      merged.back().peak = merged.back().peak || sp.peak;
+      merged.back().onset = merged.back().onset || sp.onset;
     } else {
       merged.push_back(sp);
     }
@@ -92,6 +139,8 @@ std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
     }
     if (w.omegas.empty()) continue;
     w.top = w.omegas.back();
+    w.peak = sp.peak;
+    w.onset = sp.onset;
     windows.push_back(std::move(w));
   }
   return windows;
@@ -136,7 +185,7 @@ FrequencyPlan::Walk FrequencyPlan::walk(std::span<const ExecutedStep> done) cons
     if (windows.empty()) break;
     refined_ranges.clear();
     for (const RefinementWindow& win : windows)
-      refined_ranges.push_back({win.below ? w[*win.below] : -1.0, win.top});
+      refined_ranges.push_back({win.below ? w[*win.below] : -1.0, win.top, win.peak, win.onset});
     std::vector<std::size_t> accepted = out.accepted;
     for (const RefinementWindow& win : windows) {
       std::vector<std::size_t> fine;

@@ -37,6 +37,12 @@ struct RefinementSettings {
   /// A peak fitted on fewer points is refined whatever its uncertainty: with 5 points the cubic
   /// has one residual degree of freedom, and its uncertainty estimate means little.
   int min_fit_points = 7;
+  /// Also refine the rise into every resonance, around its onset (analysis::resonance_onset),
+  /// until the local step there is at most `tolerance` of the onset's frequency. A softened
+  /// resonance is a jagged plateau whose highest point no plan can place within 1 %, while the
+  /// rise into it is steep and stays put (docs/accuracy.md); off by default, so that a sweep
+  /// without it keeps its cache key.
+  bool onset = false;
 };
 
 /// Where a step starts from.
@@ -106,11 +112,16 @@ struct RefinementWindow {
   std::optional<std::size_t> below;  ///< accepted point the window restarts from (none: entry)
   std::vector<Real> omegas;          ///< the window's steps, increasing
   Real top = 0;                      ///< accepted points in (below, top] are superseded
+  bool peak = true;                  ///< it holds a peak's top the pass refined
+  bool onset = false;                ///< it holds an onset the pass refined
 };
 
-/// A frequency range (lo, hi] refined by the previous pass.
+/// A frequency range (lo, hi] refined by the previous pass, around a peak's top, its onset, or
+/// both (overlapping windows merged).
 struct RefinedRange {
   double lo = 0, hi = 0;
+  bool peak = true;
+  bool onset = false;
 };
 
 /// The windows a refinement pass sweeps, given the accepted spectrum (ω increasing): one per
@@ -118,8 +129,17 @@ struct RefinedRange {
 /// merged. The first pass (`previous` empty) looks at every peak of the coarse spectrum; a later
 /// pass only follows up the highest peak inside each range the previous pass refined. A softened
 /// spectrum is a noisy plateau whose finer sampling shows ever more local maxima; following only
-/// the peaks already found keeps every pass at most as large as the one before. Exposed for
-/// tests.
+/// the peaks already found keeps every pass at most as large as the one before. With
+/// settings.onset, a window also goes around the onset of every peak that rises from below the
+/// onset's level (peak_onset), and a later pass follows the onsets inside the previous pass's
+/// onset ranges. Exposed for tests.
+/// The onset of `peak` of the grid (omega, y), as the plan reads it: analysis::resonance_onset from
+/// the lowest point between the peak's top and the nearest point to its left higher than that top
+/// (the left base of its prominence). Empty when y does not fall below the onset's level there, as
+/// for a lesser maximum on a plateau: such a maximum has no rise of its own.
+std::optional<double> peak_onset(std::span<const double> omega, std::span<const double> y,
+                                 const analysis::Peak& peak);
+
 std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
                                                  std::span<const double> local_strain,
                                                  const RefinementSettings& settings,

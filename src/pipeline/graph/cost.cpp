@@ -53,9 +53,11 @@ std::int64_t sweep_steps(const params::Sweep& s, Real dt) {
   const protocols::RefinementSettings& r = s.refinement;
   if (r.enabled && s.omegas.size() > 1) {
     // Assumed: the first two modes are refined on every level, each over a window of
-    // 2 half_width factor steps, at the grid's geometric-mean frequency.
+    // 2 half_width factor steps (and as many again around its onset, where that is refined
+    // too), at the grid's geometric-mean frequency.
     const Real mid = std::sqrt(s.omegas.front() * s.omegas.back());
-    const Real window_steps = 2.0 * r.half_width * r.factor * r.max_levels * 2.0;
+    const Real windows_per_mode = r.onset ? 2.0 : 1.0;
+    const Real window_steps = 2.0 * r.half_width * r.factor * r.max_levels * 2.0 * windows_per_mode;
     steps += std::llround(window_steps * periods * 2 * std::numbers::pi / mid / dt);
   }
   return steps;

@@ -184,10 +184,14 @@ GS_PARAMS_JSON(softening, analysis::SofteningOptions)
 Json refinement_to_json(const protocols::RefinementSettings& r) {
   Json j = encode(r);
   j["rule"] = protocols::kRefinementRule;  // written for the key, never read back
+  // Only when on, so that the keys of sweeps refined without it stay what they were.
+  if (r.onset) j["onset"] = true;
   return j;
 }
 protocols::RefinementSettings refinement_from_json(const Json& j) {
-  return read<protocols::RefinementSettings>(j);
+  protocols::RefinementSettings r = read<protocols::RefinementSettings>(j);
+  r.onset = j.value("onset", false);
+  return r;
 }
 
 Json sweep_to_json(const Sweep& s) {

@@ -398,6 +398,7 @@ SweepSpec parse_sweep(JsonReader& r, const SampleSpec& samples, const dem::Mater
     f.fit_level = rf->number("fit_level", f.fit_level, 0.0, 1.0);
     f.fit_half_window = int(rf->integer("fit_half_window", f.fit_half_window, 2, 100000));
     f.min_fit_points = int(rf->integer("min_fit_points", f.min_fit_points, 5, 100000));
+    f.onset = rf->boolean("onset", f.onset);
     rf->finish();
     if (f.enabled && s.omegas.size() < 5)
       r.fail("frequencies", msg(s.omegas.size(), " frequencies"),

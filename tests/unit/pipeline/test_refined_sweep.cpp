@@ -87,6 +87,19 @@ TEST(RefinedSweep, FixedPlanKeepsItsKey) {
   EXPECT_TRUE(refined.nodes[sweep_node(refined)].params.contains("refinement"));
 }
 
+TEST(RefinedSweep, OnsetRefinementChangesTheKeyOnlyWhenOn) {
+  nlohmann::json doc = refined_workflow();
+  const Campaign plain = expand(parse_workflow(doc));
+  doc["sweeps"][0]["refinement"]["onset"] = false;
+  const Campaign off = expand(parse_workflow(doc));
+  doc["sweeps"][0]["refinement"]["onset"] = true;
+  const Campaign on = expand(parse_workflow(doc));
+  EXPECT_EQ(plain.nodes[sweep_node(plain)].key, off.nodes[sweep_node(off)].key);
+  EXPECT_NE(plain.nodes[sweep_node(plain)].key, on.nodes[sweep_node(on)].key);
+  EXPECT_TRUE(on.nodes[sweep_node(on)].params.at("refinement").value("onset", false));
+  EXPECT_FALSE(off.nodes[sweep_node(off)].params.at("refinement").contains("onset"));
+}
+
 /// True once some partial sweep has written the record of a refinement step.
 bool refinement_step_written(const std::string& cache) {
   std::error_code ec;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "analysis/onset.hpp"
 #include "analysis/peaks.hpp"
 #include "core/error.hpp"
 #include "protocols/frequency_plan.hpp"
@@ -205,6 +206,86 @@ TEST(FrequencyPlan, LaterPassesOnlyFollowThePeaksAlreadyFound) {
   const std::vector<Real> g = grid(6e4, 1.5e5, 3.8e3);
   for (Real f : g) coarse_y.push_back(noisy_plateau(f, 0, 0));
   EXPECT_GT(refined_peaks, analysis::find_peaks(g, coarse_y, options).peaks.size());
+}
+
+/// A softened resonance as an upward sweep shows it: a steep rise (over about 1e3 rad/s) at
+/// 9e4 rad/s into a noisy plateau that falls off above 1.1e5 rad/s.
+Real rise_into_plateau(Real omega, Real, Real) {
+  const Real noise = std::sin(omega * 12.9898) * 43758.5453;
+  const Real rise = 0.1 + 0.9 / (1 + std::exp(-(omega - 9.0e4) / 500.0));
+  const Real fall = omega > 1.1e5 ? std::exp(-(omega - 1.1e5) / 5e3) : 1.0;
+  return rise * fall * (1.0 + 0.15 * (noise - std::floor(noise)));
+}
+
+/// The plan's reading of the onset of the highest peak of an accepted spectrum.
+double highest_onset(std::span<const double> w, std::span<const double> y) {
+  analysis::PeakOptions options;
+  options.min_relative_prominence = 0.1;
+  const auto peaks = analysis::find_peaks(w, y, options).peaks;
+  const analysis::Peak* top = nullptr;
+  for (const auto& p : peaks)
+    if (!top || p.grid_height > top->grid_height) top = &p;
+  if (!top) return std::nan("");
+  return peak_onset(w, y, *top).value_or(std::nan(""));
+}
+
+TEST(FrequencyPlan, PeakOnsetIsTheRiseAndALesserMaximumHasNone) {
+  // Rise through 0.8 of the top between 3 and 4, then a plateau with a lesser maximum at 6.
+  const std::vector<double> w = {1, 2, 3, 4, 5, 6, 7, 8};
+  const std::vector<double> y = {0.1, 0.2, 0.5, 0.9, 1.0, 0.95, 0.97, 0.3};
+  analysis::PeakOptions options;
+  options.min_relative_prominence = 0.0;
+  const auto peaks = analysis::find_peaks(w, y, options).peaks;
+  ASSERT_EQ(peaks.size(), 2u);
+  const std::optional<double> onset = peak_onset(w, y, peaks[0]);
+  ASSERT_TRUE(onset.has_value());
+  EXPECT_DOUBLE_EQ(*onset, 3 + (0.8 - 0.5) / (0.9 - 0.5));
+  EXPECT_FALSE(peak_onset(w, y, peaks[1]).has_value())
+      << "between the higher top and the lesser maximum at 7, y stays above 0.8 of it";
+}
+
+TEST(FrequencyPlan, OnsetRefinementPlacesTheRiseWithinTheTolerance) {
+  // The reference: the paper's grid (190 rad/s) over the whole window.
+  const std::vector<Real> fine = grid(6e4, 1.3e5, 190);
+  std::vector<double> fy;
+  for (Real f : fine) fy.push_back(rise_into_plateau(f, 0, 0));
+  const double reference = highest_onset(fine, fy);
+  ASSERT_NEAR(reference, 9.0e4, 2e3);
+
+  RefinementSettings s;
+  s.enabled = true;
+  s.onset = true;
+  s.tolerance = 0.005;
+  const FrequencyPlan plan(grid(6e4, 1.3e5, 1900), s);
+  std::vector<PlannedStep> planned;
+  const auto done = execute(plan, rise_into_plateau, &planned);
+  std::vector<double> w, y;
+  for (std::size_t a : plan.accepted(done)) {
+    w.push_back(done[a].omega);
+    y.push_back(done[a].local_strain);
+  }
+  const double onset = highest_onset(w, y);
+  EXPECT_NEAR(onset, reference, 0.01 * reference);
+  // The accepted grid around the onset is at most the tolerance apart.
+  std::size_t k = 0;
+  while (k + 1 < w.size() && w[k + 1] < onset) ++k;
+  ASSERT_LT(k + 1, w.size());
+  EXPECT_LE(w[k + 1] - w[k], s.tolerance * onset * (1 + 1e-12));
+  // Every window restarts upward from the coarse step below it, never from a higher frequency.
+  for (std::size_t j = 0; j < planned.size(); ++j)
+    if (planned[j].start.from == StepStart::From::step) {
+      EXPECT_LT(done[planned[j].start.index].omega, planned[j].omega);
+    }
+  // Without it, the same plan leaves the rise on the coarse grid.
+  RefinementSettings peak_only = s;
+  peak_only.onset = false;
+  const FrequencyPlan coarse(grid(6e4, 1.3e5, 1900), peak_only);
+  const auto coarse_done = execute(coarse, rise_into_plateau);
+  std::vector<double> cw;
+  for (std::size_t a : coarse.accepted(coarse_done)) cw.push_back(coarse_done[a].omega);
+  std::size_t m = 0;
+  while (m + 1 < cw.size() && cw[m + 1] < onset) ++m;
+  EXPECT_GT(cw[m + 1] - cw[m], s.tolerance * onset);
 }
 
 }  // namespace
