@@ -40,8 +40,8 @@ struct RefinementSettings {
   /// Also refine the rise into every resonance, around its onset (analysis::resonance_onset),
   /// until the local step there is at most `tolerance` of the onset's frequency. A softened
   /// resonance is a jagged plateau whose highest point no plan can place within 1 %, while the
-  /// rise into it is steep and stays put (docs/accuracy.md); off by default, so that a sweep
-  /// without it keeps its cache key.
+  /// steep rise into it is better placed (docs/accuracy.md measures how well, with and without
+  /// this). Off by default, so that a sweep without it keeps its cache key.
   bool onset = false;
 };
 
@@ -124,15 +124,6 @@ struct RefinedRange {
   bool onset = false;
 };
 
-/// The windows a refinement pass sweeps, given the accepted spectrum (ω increasing): one per
-/// prominent peak whose frequency uncertainty exceeds the tolerance, overlapping windows
-/// merged. The first pass (`previous` empty) looks at every peak of the coarse spectrum; a later
-/// pass only follows up the highest peak inside each range the previous pass refined. A softened
-/// spectrum is a noisy plateau whose finer sampling shows ever more local maxima; following only
-/// the peaks already found keeps every pass at most as large as the one before. With
-/// settings.onset, a window also goes around the onset of every peak that rises from below the
-/// onset's level (peak_onset), and a later pass follows the onsets inside the previous pass's
-/// onset ranges. Exposed for tests.
 /// The onset of `peak` of the grid (omega, y), as the plan reads it: analysis::resonance_onset from
 /// the lowest point between the peak's top and the nearest point to its left higher than that top
 /// (the left base of its prominence). Empty when y does not fall below the onset's level there, as
@@ -140,6 +131,15 @@ struct RefinedRange {
 std::optional<double> peak_onset(std::span<const double> omega, std::span<const double> y,
                                  const analysis::Peak& peak);
 
+/// The windows a refinement pass sweeps, given the accepted spectrum (ω increasing): one per
+/// prominent peak whose frequency uncertainty exceeds the tolerance, overlapping windows
+/// merged. The first pass (`previous` empty) looks at every peak of the coarse spectrum; a later
+/// pass only follows up the highest peak inside each range the previous pass refined around a
+/// peak. A softened spectrum is a noisy plateau whose finer sampling shows ever more local
+/// maxima; following only the peaks already found keeps every pass at most as large as the one
+/// before. With settings.onset, a window also goes around the onset of every peak that rises from
+/// below the onset's level (peak_onset), and a later pass follows the onsets inside the previous
+/// pass's onset ranges. Exposed for tests.
 std::vector<RefinementWindow> refinement_windows(std::span<const double> omega,
                                                  std::span<const double> local_strain,
                                                  const RefinementSettings& settings,
