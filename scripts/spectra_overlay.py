@@ -14,6 +14,10 @@ regime's floor in docs/accuracy.md, where the reference, the same plan on a grid
 a step, the plan at half the drive per step and the error-controlled plan are drawn together.
 """
 
+import csv
+import sys
+from collections import defaultdict
+
 ONSET_FRACTION = 0.8
 
 
@@ -42,10 +46,6 @@ def write_summary(curves, path):
             top = max(points, key=lambda p: p[1])
             out.writerow([sweep, f"{stress:g}", len(points), f"{top[0]:.6g}", f"{top[1]:.6g}",
                           ONSET_FRACTION, f"{onset(points, ONSET_FRACTION):.6g}"])
-
-import csv
-import sys
-from collections import defaultdict
 
 
 def main(argv):

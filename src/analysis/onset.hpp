@@ -2,8 +2,9 @@
 // The onset of a resonance on an upward sweep: where the response first rises to a given
 // fraction of its top. A softened resonance is a noisy plateau whose highest point moves between
 // its maxima, 10 to 15 % apart, when the sweep's grid moves by half a step (docs/accuracy.md,
-// "The softened regime's floor"); the steep rise into it stays put within 1 %. So the onset is
-// reported beside the peak.
+// "The softened regime's floor"); the steep rise into it moves far less (about 1 to 1.5 % across
+// sweep paths into the same resonance, "Refining the rise into a softened resonance"). So the
+// onset is reported beside the peak.
 
 #include <cstddef>
 #include <span>

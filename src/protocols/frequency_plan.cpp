@@ -28,10 +28,8 @@ std::optional<double> peak_onset(std::span<const double> omega, std::span<const 
   const std::size_t top = peak.grid_index;
   std::size_t base = top;
   while (base > 0 && y[base - 1] <= y[top]) --base;
-  std::size_t low = base;
-  for (std::size_t k = base; k <= top; ++k)
-    if (y[k] < y[low]) low = k;
-  if (!(y[low] < analysis::kOnsetFraction * y[top])) return std::nullopt;
+  const double lowest = *std::min_element(y.begin() + base, y.begin() + top + 1);
+  if (!(lowest < analysis::kOnsetFraction * y[top])) return std::nullopt;
   return analysis::resonance_onset(omega, y, base, top);
 }
 
