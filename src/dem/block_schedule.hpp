@@ -37,8 +37,7 @@ class BlockSchedule {
       body(0, std::size_t(0), blocks);
       return;
     }
-    if (split_.size() != std::size_t(threads) + 1 || split_.back() != blocks)
-      reset(blocks, threads);
+    fit(blocks, threads);
     tbb::parallel_for(
         tbb::blocked_range<int>(0, threads, 1),
         [&](const tbb::blocked_range<int>& r) {
@@ -63,6 +62,13 @@ class BlockSchedule {
 
   std::size_t first_block(int run) const { return split_[run]; }
 
+  /// The runs' blocks of the next run_ranges call: run t has [split[t], split[t + 1]).
+  std::vector<std::size_t> next_split(std::size_t blocks, int threads) {
+    if (threads <= 1 || blocks <= 1) return {0, blocks};
+    fit(blocks, threads);
+    return split_;
+  }
+
   /// The rule of a rebalance, on its own: run boundaries `split` (run t: [split[t], split[t+1]))
   /// after runs that took `busy` seconds. Each boundary moves by at most one block, towards the
   /// run that took longer, where the move is predicted to shorten the longer of the two.
@@ -70,6 +76,10 @@ class BlockSchedule {
 
  private:
   void reset(std::size_t blocks, int threads);
+  void fit(std::size_t blocks, int threads) {
+    if (split_.size() != std::size_t(threads) + 1 || split_.back() != blocks)
+      reset(blocks, threads);
+  }
   void rebalance();
 
   std::vector<std::size_t> split_;  // run t: blocks [split_[t], split_[t + 1])

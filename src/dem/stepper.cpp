@@ -239,6 +239,7 @@ void Stepper::rebuild_candidates() {
       reach = std::max(reach, std::size_t(std::max(lanes.i[t], lanes.j[t])) / kBeadBlock + 1);
     for (std::size_t q = b; q < reach; ++q) first_reader_[q] = std::min(first_reader_[q], b);
   }
+  j_layout_current_ = false;
   ++timers_.candidate_rebuilds;
 }
 
@@ -411,8 +412,29 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // the pair kernel has passed block b, nothing in the run reads b's beads again. Only the first
   // blocks of a run whose beads earlier runs read (as j partners) must wait for those runs'
   // kernels (see the two branches below).
-  const PairKernelArgs pair_args =
+  const std::size_t blocks = block_count(n);
+  const std::vector<std::size_t> split = force_schedule_.next_split(blocks, threads_);
+  if (!j_layout_current_ || split != j_layout_.split) {
+    lay_out_j_side(j_layout_, cand, first_reader_, n, kBeadBlock, split, j_side_rings_);
+    cand.lanes.j_side.resize(j_layout_.records);
+    j_layout_current_ = true;
+  }
+  // Only a run's last evaluation is recorded, and only on request (an output step). Its j-side
+  // records stay at their slots for contact_report.
+  const bool record = record_contacts_ && !drift_next;
+  PairKernelArgs pair_args =
       pair_kernel_args(c, history_dt, overlap_limit, pair_beads_.data(), cand.lanes);
+  if (!record) pair_args.j_slot = j_layout_.record.data();
+  // The j-side records of block q in run `run`'s bead updates (j_side_layout.hpp).
+  struct JRecords {
+    const SideResult* base;
+    Index mask;
+  };
+  const auto j_records = [&](int run, std::size_t q) {
+    if (record) return JRecords{cand.lanes.j_side.data(), Index(-1)};
+    return JRecords{cand.lanes.j_side.data() + j_layout_.base_of(run, q),
+                    j_layout_.mask_of(run, q)};
+  };
   const PairPass pair_pass = pair_pass_for<Model>(isa_);
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
@@ -420,8 +442,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     return pair_pass(pair_args, block_groups_[b], block_groups_[b + 1]);
   };
   const bool gravity = s.settings.gravity != Vec3::Zero();
-  // Only a run's last evaluation is recorded, and only on request (an output step).
-  const bool record = record_contacts_ && !drift_next;
   if (record) {
     record_.contact_force.assign(n, Vec3::Zero());
     record_.contact_torque.assign(n, Vec3::Zero());
@@ -431,12 +451,13 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     }
   }
   record_.valid = false;
-  const auto bead_block = [&](std::size_t b, bool drift) {
+  const auto bead_block = [&](std::size_t b, bool drift, JRecords j_records) {
     const std::size_t begin = b * kBeadBlock, end = std::min(n, begin + kBeadBlock);
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
     DisplacementMax max;
-    const SideResult *i_side = cand.lanes.i_side.data(), *j_side = cand.lanes.j_side.data();
+    const SideResult *i_side = cand.lanes.i_side.data(), *j_side = j_records.base;
+    const Index j_mask = j_records.mask;
     for (std::size_t k = begin; k < end; ++k) {
       // Each component summed in a fixed order: the i sides in list order, then the j sides
       // subtracted (an open candidate's stored +0 changes no bit). lo = (F, T.x), hi = (T.y,
@@ -450,7 +471,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       }
       for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
         Row a, c;
-        load_side(j_side[e], a, c);
+        load_side(j_side[e & j_mask], a, c);
         lo -= a;
         hi -= c;
       }
@@ -526,7 +547,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       block_wall_contacts_[side][b] = wall_contacts[side];
     }
   };
-  const std::size_t blocks = block_count(n);
   deferred_.assign(std::size_t(threads_), Deferred{});
   run_times_.assign(std::size_t(threads_), RunTimes{});
   {
@@ -563,18 +583,20 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
         for (std::size_t b = last; b-- > first;) {
           pair_step(b);
           if (b == last_reader_above) reads_done.store(true, std::memory_order_release);
-          while (updated > first && first_reader_[updated - 1] >= b) bead_block(--updated, drift);
+          while (updated > first && first_reader_[updated - 1] >= b) {
+            --updated;
+            bead_block(updated, drift, j_records(run, updated));
+          }
         }
         deferred_[0] = Deferred{};
       } else {
         // Blocks [first, wait) hold beads that runs before this one read (a contiguous range: a
         // kernel reads a contiguous range of blocks from its own up): they are updated at the
         // end, here if those runs are done reading them by then, else after all runs.
-        std::size_t wait = first;
-        while (wait < last && first_reader_[wait] < first) ++wait;
+        const std::size_t wait = j_layout_.waiting_end[std::size_t(run)];
         for (std::size_t b = first; b < last; ++b) {
           pair_step(b);
-          if (b >= wait) bead_block(b, drift);
+          if (b >= wait) bead_block(b, drift, j_records(run, b));
         }
         reads_done.store(true, std::memory_order_release);
         bool earlier_done = true;
@@ -582,7 +604,8 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
           earlier_done = reads_done_[std::size_t(r)].load(std::memory_order_acquire);
         if (earlier_done) {
           const bool drift_waiting = drift && !fault_.load(std::memory_order_relaxed);
-          for (std::size_t b = first; b < wait; ++b) bead_block(b, drift_waiting);
+          for (std::size_t b = first; b < wait; ++b)
+            bead_block(b, drift_waiting, j_records(run, b));
           deferred_[std::size_t(run)] = Deferred{};
         } else {
           deferred_[std::size_t(run)] = Deferred{first, wait};
@@ -598,8 +621,10 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     for (const Deferred& d : deferred_)
       for (std::size_t b = d.first; b < d.last; ++b) waiting.push_back(b);
     if (!waiting.empty())
-      tbb::parallel_for(std::size_t(0), waiting.size(),
-                        [&](std::size_t q) { bead_block(waiting[q], drift); });
+      tbb::parallel_for(std::size_t(0), waiting.size(), [&](std::size_t q) {
+        // A waiting block's records are at their slots.
+        bead_block(waiting[q], drift, JRecords{cand.lanes.j_side.data(), -1});
+      });
   }
   if (timing_)
     for (const RunTimes& r : run_times_) {

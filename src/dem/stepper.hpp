@@ -10,6 +10,7 @@
 
 #include "dem/block_schedule.hpp"
 #include "dem/integrate/row.hpp"
+#include "dem/j_side_layout.hpp"
 #include "dem/material.hpp"
 #include "dem/observe/contact_record.hpp"
 #include "dem/observe/run_observer.hpp"
@@ -65,6 +66,14 @@ class Stepper {
   void set_pair_kernel_isa(PairKernelIsa isa);
   PairKernelIsa pair_kernel_isa() const { return isa_; }
   const StepperTimers& timers() const { return timers_; }
+  /// Whether the j-side records of a force pass live in per-run rings (j_side_layout.hpp; on by
+  /// default). Results do not depend on it; off, for benchmarks, every record keeps its slot.
+  void set_j_side_rings(bool on) {
+    j_side_rings_ = on;
+    j_layout_current_ = false;
+  }
+  /// The layout of the last force pass (for tests and benchmarks).
+  const JSideLayout& j_side_layout() const { return j_layout_; }
 
  private:
   /// Loads: the state has external forces or force constraints (BeadLoads); without them the
@@ -102,6 +111,10 @@ class Stepper {
     std::size_t first = 0, last = 0;  // blocks of a run finished after all runs
   };
   std::vector<Deferred> deferred_;  // per thread run
+  /// Where the pair kernel stores the j-side records, laid out for candidates_ and the force
+  /// schedule's runs (j_layout_current_: for the candidates as they are).
+  JSideLayout j_layout_;
+  bool j_layout_current_ = false, j_side_rings_ = true;
   /// Per thread run: its pair kernels that read the next runs' beads are done (this step).
   std::unique_ptr<std::atomic<bool>[]> reads_done_;
   struct RunTimes {

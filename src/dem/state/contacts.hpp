@@ -81,8 +81,9 @@ struct CandidateLanes {
   /// Per-step results for i, in list order (the bead pass reads bead i's run of them).
   std::vector<SideResult> i_side;
   /// Per-step results for j, in j's order (ContactCandidates::as_j), so that the bead pass reads
-  /// them contiguously too: the pair pass writes candidate t's record at j_slot[t]. Padding
-  /// candidates own the records past the real ones.
+  /// them contiguously too: candidate t's record belongs at j_slot[t]. Padding candidates own the
+  /// records past the real ones. The stepper may fold the slots into rings that follow them in
+  /// this array (dem/j_side_layout.hpp); a recorded evaluation leaves every record at its slot.
   std::vector<SideResult> j_side;
   std::vector<Index> j_slot;
 

@@ -1,0 +1,72 @@
+#pragma once
+// Where the pair pass stores the j-side result records (SideResult, contacts.hpp) in one step.
+//
+// In j's order the records of all candidates fill an array as long as the thin list. The pair
+// kernel writes a record when it passes the candidate's i, and the bead pass reads it when it
+// updates j, a few layers of beads later. Past the caches (65,600 beads: 8 MB of records) every
+// record goes out to memory and comes back. Yet within one thread run only a window of them is
+// live at once: a kernel reads beads at most a few layers above its own, and a block's beads are
+// updated (their records read) as soon as the kernels that read them are done (the stepper's
+// force pass). So each run keeps its records in a ring, slot s at ring position s mod R, with R
+// a power of two no smaller than the widest window; the ring stays in cache and the bytes never
+// reach memory. Two kinds of records keep their slot in the full array:
+//
+//  * those of a run's first blocks that earlier runs read: they wait for those runs' kernels,
+//    which run concurrently, so their lifetime is not the window's;
+//  * every record of a recorded evaluation, which contact_report reads after the pass
+//    (the stepper then writes with the candidates' own j_slot).
+//
+// The layout changes only where records are stored, never what is stored or the order of any
+// sum: the bits of a step are the same with the rings as without.
+
+#include <cstddef>
+#include <vector>
+
+#include "core/types.hpp"
+#include "dem/state/contacts.hpp"
+
+namespace gs::dem {
+
+struct JSideLayout {
+  /// R - 1, or -1 without rings (every record at its slot): record of slot s at
+  /// ring_base[run] + (s & ring_mask).
+  Index ring_mask = -1;
+  std::size_t ring_size = 0;  ///< R; 0 without rings
+  /// The thread runs' blocks it is laid out for: run t has blocks [split[t], split[t + 1]).
+  std::vector<std::size_t> split;
+  /// Per run: its blocks [split[t], waiting_end[t]) are read by earlier runs (at their slots).
+  std::vector<std::size_t> waiting_end;
+  std::vector<std::size_t> ring_base;  ///< per run: its ring's first record
+  /// Per candidate (padded size): the record the pair kernel writes.
+  std::vector<Index> record;
+  /// Records the j-side array needs: the candidates' slots (padded), then the rings.
+  std::size_t records = 0;
+
+  /// The j-side base and mask of block q of run `run`'s bead updates: q's records are at
+  /// base[s & mask] for q's slots s.
+  std::size_t base_of(int run, std::size_t q) const {
+    return ring_mask == -1 || q < waiting_end[std::size_t(run)] ? 0 : ring_base[std::size_t(run)];
+  }
+  Index mask_of(int run, std::size_t q) const {
+    return q < waiting_end[std::size_t(run)] ? Index(-1) : ring_mask;
+  }
+};
+
+/// Per block q of `block` beads: the lowest block whose candidates read q's beads (q if none
+/// below), as the stepper's force pass orders its updates by it.
+using FirstReaders = std::vector<std::size_t>;
+
+/// The widest range of j-side slots live at once in a run over blocks in either direction:
+/// while the kernels of block b run, the records live are those of beads from b's first to the
+/// last bead any block up to b reads (c.as_j_start gives the slots of each bead).
+std::size_t j_side_window(const ContactCandidates& c, const FirstReaders& first_reader,
+                          std::size_t n, std::size_t block);
+
+/// Lays out `out` for candidates `c` of n beads in blocks of `block` beads, run boundaries
+/// `split` (split.front() == 0, split.back() the block count). Rings are used where `rings` asks
+/// for them and they are smaller than the thin list.
+void lay_out_j_side(JSideLayout& out, const ContactCandidates& c, const FirstReaders& first_reader,
+                    std::size_t n, std::size_t block, const std::vector<std::size_t>& split,
+                    bool rings = true);
+
+}  // namespace gs::dem
