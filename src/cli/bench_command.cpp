@@ -107,7 +107,7 @@ struct RunOptions {
   std::string variant = "full";
   std::string simd;  // empty: GRAINSWEEP_SIMD or the widest available
   bool cell_order = true;
-  bool j_side_rings = true;
+  bool result_rings = true;
 };
 
 void apply_variant(dem::Material& m, const std::string& variant) {
@@ -123,7 +123,7 @@ int run_bench(const RunOptions& o) {
   if (o.cell_order) dem::sort_beads_by_cell(s);
   dem::Stepper stepper(s, o.threads);
   if (!o.simd.empty()) stepper.set_pair_kernel_isa(dem::parse_pair_kernel_isa(o.simd, "--simd"));
-  stepper.set_j_side_rings(o.j_side_rings);
+  stepper.set_result_rings(o.result_rings);
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
@@ -225,8 +225,8 @@ void add_bench_command(CLI::App& app) {
   run->add_flag(
       "!--file-order", r->cell_order,
       "Keep the scene's bead order (default: beads sorted by cell, as LIGGGHTS sorts atoms)");
-  run->add_flag("!--j-side-slots", r->j_side_rings,
-                "Keep every j-side result record at its slot of the thin list instead of in "
+  run->add_flag("!--result-slots", r->result_rings,
+                "Keep every pair result record at its slot of the thin list instead of in "
                 "per-thread rings (same bits; for comparing the two)");
   run->callback([r] { run_bench(*r); });
 

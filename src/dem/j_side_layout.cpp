@@ -6,8 +6,34 @@
 
 namespace gs::dem {
 
-std::size_t j_side_window(const ContactCandidates& c, const FirstReaders& first_reader,
-                          std::size_t n, std::size_t block) {
+std::vector<std::size_t> block_lane_groups(const ContactCandidates& c, std::size_t n,
+                                           std::size_t block) {
+  constexpr std::size_t kLanes = CandidateLanes::kLanes;
+  const std::size_t blocks = (n + block - 1) / block;
+  std::vector<std::size_t> groups(blocks + 1);
+  for (std::size_t b = 0; b < blocks; ++b)
+    groups[b] = (std::size_t(c.first_of[b * block]) + kLanes - 1) / kLanes * kLanes;
+  groups[blocks] = c.lanes.padded_size();
+  return groups;
+}
+
+FirstReaders first_readers(const ContactCandidates& c, const std::vector<std::size_t>& groups,
+                           std::size_t block) {
+  const std::size_t blocks = groups.size() - 1;
+  const CandidateLanes& lanes = c.lanes;
+  FirstReaders first_reader(blocks + 1);
+  for (std::size_t q = 0; q <= blocks; ++q) first_reader[q] = q;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    std::size_t reach = b + 1;  // a block always reads its own beads
+    for (std::size_t t = groups[b]; t < groups[b + 1]; ++t)
+      reach = std::max(reach, std::size_t(std::max(lanes.i[t], lanes.j[t])) / block + 1);
+    for (std::size_t q = b; q < reach; ++q) first_reader[q] = std::min(first_reader[q], b);
+  }
+  return first_reader;
+}
+
+std::size_t live_record_window(const std::vector<Index>& offsets, const FirstReaders& first_reader,
+                               std::size_t n, std::size_t block) {
   const std::size_t blocks = (n + block - 1) / block;
   // reach[b]: one past the highest block whose lowest reader is b.
   std::vector<std::size_t> reach(blocks, 0);
@@ -16,8 +42,8 @@ std::size_t j_side_window(const ContactCandidates& c, const FirstReaders& first_
   std::size_t upto = 0, window = 0;
   for (std::size_t b = 0; b < blocks; ++b) {
     upto = std::max({upto, reach[b], b + 1});
-    const std::size_t first_slot = std::size_t(c.as_j_start[b * block]);
-    const std::size_t end_slot = std::size_t(c.as_j_start[std::min(n, upto * block)]);
+    const std::size_t first_slot = std::size_t(offsets[b * block]);
+    const std::size_t end_slot = std::size_t(offsets[std::min(n, upto * block)]);
     window = std::max(window, end_slot - first_slot);
   }
   return window;
@@ -41,7 +67,8 @@ void lay_out_j_side(JSideLayout& out, const ContactCandidates& c, const FirstRea
     for (std::size_t q = split[t]; q < split[t + 1]; ++q) run_of[q] = int(t);
   }
   std::size_t ring = 1;
-  const std::size_t window = rings ? j_side_window(c, first_reader, n, block) : candidates;
+  const std::size_t window =
+      rings ? live_record_window(c.as_j_start, first_reader, n, block) : candidates;
   while (ring < window) ring <<= 1;
   out.record.resize(padded);
   if (ring >= candidates) {

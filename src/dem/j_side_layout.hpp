@@ -56,11 +56,24 @@ struct JSideLayout {
 /// below), as the stepper's force pass orders its updates by it.
 using FirstReaders = std::vector<std::size_t>;
 
-/// The widest range of j-side slots live at once in a run over blocks in either direction:
-/// while the kernels of block b run, the records live are those of beads from b's first to the
-/// last bead any block up to b reads (c.as_j_start gives the slots of each bead).
-std::size_t j_side_window(const ContactCandidates& c, const FirstReaders& first_reader,
-                          std::size_t n, std::size_t block);
+/// Block b's lane groups of candidates are [groups[b], groups[b + 1]) (size blocks + 1): from the
+/// one after the group holding the last candidate of the beads below b. A group that straddles
+/// two blocks goes to the lower one, so that a block's beads have all their i-side records once
+/// its groups are done.
+std::vector<std::size_t> block_lane_groups(const ContactCandidates& c, std::size_t n,
+                                           std::size_t block);
+
+/// The first readers of every block (size blocks + 1, the last entry its own index): block b's
+/// groups read the beads i and j of their candidates.
+FirstReaders first_readers(const ContactCandidates& c, const std::vector<std::size_t>& groups,
+                           std::size_t block);
+
+/// The widest range of per-bead records live at once in a run over blocks in either direction,
+/// bead k's records being [offsets[k], offsets[k + 1]) (as_j_start for the j sides, first_of for
+/// the i sides): while the kernels of block b run, the records live are at most those of beads
+/// from b's first to the last bead any block up to b reads.
+std::size_t live_record_window(const std::vector<Index>& offsets, const FirstReaders& first_reader,
+                               std::size_t n, std::size_t block);
 
 /// Lays out `out` for candidates `c` of n beads in blocks of `block` beads, run boundaries
 /// `split` (split.front() == 0, split.back() the block count). Rings are used where `rings` asks

@@ -220,26 +220,9 @@ void Stepper::rebuild_candidates() {
   }
   candidate_rounding_ = std::sqrt(rounding_sq);
   candidate_list_offset_ = std::sqrt(list_offset_sq);
-  // Block b's lane groups: from the one after the group holding the last candidate of the beads
-  // below b (a group that straddles two blocks goes to the lower one, so that a block's beads
-  // have all their i-side results once its groups are done).
-  const std::size_t n = p.size(), blocks = block_count(n);
-  const CandidateLanes& lanes = candidates_.lanes;
-  constexpr std::size_t kLanes = CandidateLanes::kLanes;
-  block_groups_.resize(blocks + 1);
-  for (std::size_t b = 0; b < blocks; ++b)
-    block_groups_[b] =
-        (std::size_t(candidates_.first_of[b * kBeadBlock]) + kLanes - 1) / kLanes * kLanes;
-  block_groups_[blocks] = lanes.padded_size();
-  first_reader_.resize(blocks + 1);
-  for (std::size_t q = 0; q <= blocks; ++q) first_reader_[q] = q;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    std::size_t reach = b + 1;  // a block always reads its own beads
-    for (std::size_t t = block_groups_[b]; t < block_groups_[b + 1]; ++t)
-      reach = std::max(reach, std::size_t(std::max(lanes.i[t], lanes.j[t])) / kBeadBlock + 1);
-    for (std::size_t q = b; q < reach; ++q) first_reader_[q] = std::min(first_reader_[q], b);
-  }
-  j_layout_current_ = false;
+  block_groups_ = block_lane_groups(candidates_, p.size(), kBeadBlock);
+  first_reader_ = first_readers(candidates_, block_groups_, kBeadBlock);
+  layout_current_ = false;
   ++timers_.candidate_rebuilds;
 }
 
@@ -411,35 +394,57 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // +5 % at 1 thread. It is safe because a candidate never reads a bead below its block: once
   // the pair kernel has passed block b, nothing in the run reads b's beads again. Only the first
   // blocks of a run whose beads earlier runs read (as j partners) must wait for those runs'
-  // kernels (see the two branches below).
+  // kernels (see the two branches below). Because a record is read soon after it is written,
+  // the records live in rings per run (i_side_layout.hpp, j_side_layout.hpp), laid out again
+  // when the candidates or the runs change.
   const std::size_t blocks = block_count(n);
   const std::vector<std::size_t> split = force_schedule_.next_split(blocks, threads_);
-  if (!j_layout_current_ || split != j_layout_.split) {
-    lay_out_j_side(j_layout_, cand, first_reader_, n, kBeadBlock, split, j_side_rings_);
+  if (!layout_current_ || split != j_layout_.split) {
+    lay_out_j_side(j_layout_, cand, first_reader_, n, kBeadBlock, split, result_rings_);
+    lay_out_i_side(i_layout_, cand, block_groups_, first_reader_, j_layout_, n, kBeadBlock,
+                   result_rings_);
     cand.lanes.j_side.resize(j_layout_.records);
-    j_layout_current_ = true;
+    cand.lanes.i_side.resize(i_layout_.records);
+    layout_current_ = true;
   }
-  // Only a run's last evaluation is recorded, and only on request (an output step). Its j-side
+  // Only a run's last evaluation is recorded, and only on request (an output step). Its result
   // records stay at their slots for contact_report.
   const bool record = record_contacts_ && !drift_next;
   PairKernelArgs pair_args =
       pair_kernel_args(c, history_dt, overlap_limit, pair_beads_.data(), cand.lanes);
   if (!record) pair_args.j_slot = j_layout_.record.data();
-  // The j-side records of block q in run `run`'s bead updates (j_side_layout.hpp).
-  struct JRecords {
-    const SideResult* base;
+  // Where the bead updates of block q read their records: slot e at base[e & mask].
+  struct Records {
+    SideResult* base;
     Index mask;
   };
   const auto j_records = [&](int run, std::size_t q) {
-    if (record) return JRecords{cand.lanes.j_side.data(), Index(-1)};
-    return JRecords{cand.lanes.j_side.data() + j_layout_.base_of(run, q),
-                    j_layout_.mask_of(run, q)};
+    if (record) return Records{cand.lanes.j_side.data(), Index(-1)};
+    return Records{cand.lanes.j_side.data() + j_layout_.base_of(run, q), j_layout_.mask_of(run, q)};
+  };
+  const auto i_records = [&](std::size_t writer) {
+    if (record) return Records{cand.lanes.i_side.data(), Index(-1)};
+    return Records{cand.lanes.i_side.data() + i_layout_.base[writer], i_layout_.mask[writer]};
   };
   const PairPass pair_pass = pair_pass_for<Model>(isa_);
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
   const auto pair_block = [&](std::size_t b) {
-    return pair_pass(pair_args, block_groups_[b], block_groups_[b + 1]);
+    const std::size_t begin = block_groups_[b], end = block_groups_[b + 1];
+    const Records i_ring = i_records(b);
+    if (i_ring.mask == -1) return pair_pass(pair_args, begin, end);
+    // One kernel call per stretch of the block's groups between two wraps of its ring.
+    const std::size_t mask = std::size_t(i_ring.mask);
+    PairKernelArgs args = pair_args;
+    bool fault = false;
+    for (std::size_t t = begin; t < end;) {
+      const std::size_t stretch_end = std::min(end, (t | mask) + 1);
+      args.i_side = i_ring.base + (t & mask);
+      args.i_side_first = t;
+      fault |= pair_pass(args, t, stretch_end);
+      t = stretch_end;
+    }
+    return fault;
   };
   const bool gravity = s.settings.gravity != Vec3::Zero();
   if (record) {
@@ -451,12 +456,15 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     }
   }
   record_.valid = false;
-  const auto bead_block = [&](std::size_t b, bool drift, JRecords j_records) {
+  const auto bead_block = [&](std::size_t b, bool drift, Records j_records) {
     const std::size_t begin = b * kBeadBlock, end = std::min(n, begin + kBeadBlock);
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
     DisplacementMax max;
-    const SideResult *i_side = cand.lanes.i_side.data(), *j_side = j_records.base;
+    // The block's i-side records below its own lane groups are where the kernel below put them.
+    const Index own_groups = Index(block_groups_[b]);
+    const Records i_lower = i_records(i_layout_.lower_writer[b]), i_own = i_records(b);
+    const SideResult* j_side = j_records.base;
     const Index j_mask = j_records.mask;
     for (std::size_t k = begin; k < end; ++k) {
       // Each component summed in a fixed order: the i sides in list order, then the j sides
@@ -465,7 +473,8 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       Row lo{}, hi{};
       for (Index e = cand.first_of[k]; e < cand.first_of[k + 1]; ++e) {
         Row a, c;
-        load_side(i_side[e], a, c);
+        const Records& i_side = e < own_groups ? i_lower : i_own;
+        load_side(i_side.base[e & i_side.mask], a, c);
         lo += a;
         hi += c;
       }
@@ -623,7 +632,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     if (!waiting.empty())
       tbb::parallel_for(std::size_t(0), waiting.size(), [&](std::size_t q) {
         // A waiting block's records are at their slots.
-        bead_block(waiting[q], drift, JRecords{cand.lanes.j_side.data(), -1});
+        bead_block(waiting[q], drift, Records{cand.lanes.j_side.data(), -1});
       });
   }
   if (timing_)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/block_schedule.hpp"
+#include "dem/i_side_layout.hpp"
 #include "dem/integrate/row.hpp"
 #include "dem/j_side_layout.hpp"
 #include "dem/material.hpp"
@@ -66,14 +67,16 @@ class Stepper {
   void set_pair_kernel_isa(PairKernelIsa isa);
   PairKernelIsa pair_kernel_isa() const { return isa_; }
   const StepperTimers& timers() const { return timers_; }
-  /// Whether the j-side records of a force pass live in per-run rings (j_side_layout.hpp; on by
-  /// default). Results do not depend on it; off, for benchmarks, every record keeps its slot.
-  void set_j_side_rings(bool on) {
-    j_side_rings_ = on;
-    j_layout_current_ = false;
+  /// Whether the result records of a force pass live in per-run rings (j_side_layout.hpp,
+  /// i_side_layout.hpp; on by default). Results do not depend on it; off, for benchmarks, every
+  /// record keeps its slot of the thin list.
+  void set_result_rings(bool on) {
+    result_rings_ = on;
+    layout_current_ = false;
   }
-  /// The layout of the last force pass (for tests and benchmarks).
+  /// The layouts of the last force pass (for tests and benchmarks).
   const JSideLayout& j_side_layout() const { return j_layout_; }
+  const ISideLayout& i_side_layout() const { return i_layout_; }
 
  private:
   /// Loads: the state has external forces or force constraints (BeadLoads); without them the
@@ -111,10 +114,11 @@ class Stepper {
     std::size_t first = 0, last = 0;  // blocks of a run finished after all runs
   };
   std::vector<Deferred> deferred_;  // per thread run
-  /// Where the pair kernel stores the j-side records, laid out for candidates_ and the force
-  /// schedule's runs (j_layout_current_: for the candidates as they are).
+  /// Where the pair kernel stores its result records, laid out for candidates_ and the force
+  /// schedule's runs (layout_current_: for the candidates as they are).
   JSideLayout j_layout_;
-  bool j_layout_current_ = false, j_side_rings_ = true;
+  ISideLayout i_layout_;
+  bool layout_current_ = false, result_rings_ = true;
   /// Per thread run: its pair kernels that read the next runs' beads are done (this step).
   std::unique_ptr<std::atomic<bool>[]> reads_done_;
   struct RunTimes {

@@ -96,21 +96,22 @@ TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalBytes) {
   EXPECT_EQ(one.step, two.step);
 }
 
-// Where the j-side records live (per-thread rings or the thin list's slots) changes speed only:
+// Where the result records live (per-thread rings or the thin list's slots) changes speed only:
 // the rings are in use here (a window of about three lattice layers against fourteen), with one
 // run and with the uneven, moving runs of three threads.
-TEST(Determinism, JSideRingsGiveTheBytesOfSlots) {
+TEST(Determinism, ResultRingsGiveTheBytesOfSlots) {
   for (int threads : {1, 3}) {
     SCOPED_TRACE(threads);
     dem::DemState rings = dense_scene(), slots = dense_scene();
     dem::Stepper ring_stepper(rings, threads), slot_stepper(slots, threads);
-    slot_stepper.set_j_side_rings(false);
+    slot_stepper.set_result_rings(false);
     ring_stepper.run(1500);
     slot_stepper.run(1500);
     const dem::JSideLayout& layout = ring_stepper.j_side_layout();
     ASSERT_GT(layout.ring_size, 0u);
     EXPECT_LT(layout.ring_size * 4, ring_stepper.candidates().size());
     EXPECT_EQ(slot_stepper.j_side_layout().ring_size, 0u);
+    for (std::size_t ring : ring_stepper.i_side_layout().ring_size) EXPECT_GT(ring, 0u);
     EXPECT_TRUE(same_bytes(rings.particles.position, slots.particles.position));
     EXPECT_TRUE(same_bytes(rings.particles.velocity, slots.particles.velocity));
     EXPECT_TRUE(same_bytes(rings.particles.angular_velocity, slots.particles.angular_velocity));

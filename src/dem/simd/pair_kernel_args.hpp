@@ -38,7 +38,10 @@ struct PairKernelArgs {
   const Real* rolling_lever = nullptr;
   Real *xi_x = nullptr, *xi_y = nullptr, *xi_z = nullptr;
   std::uint8_t* status = nullptr;  ///< ContactStatus values
+  /// i_side points at candidate i_side_first's record (the stepper's rings place a range of
+  /// candidates anywhere); candidate t's j-side record is j_side[j_slot[t]].
   SideResult *i_side = nullptr, *j_side = nullptr;
+  std::size_t i_side_first = 0;
 };
 
 }  // namespace gs::dem

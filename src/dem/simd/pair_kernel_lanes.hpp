@@ -67,7 +67,7 @@ template <class L, class Model>
         L::store(a.xi_y + t, zero);
         L::store(a.xi_z + t, zero);
       }
-      L::store_sides(a.i_side + t, nullptr, zero, zero, zero, zero, zero, zero);
+      L::store_sides(a.i_side + (t - a.i_side_first), nullptr, zero, zero, zero, zero, zero, zero);
       L::store_sides(a.j_side, a.j_slot + t, zero, zero, zero, zero, zero, zero);
       L::store_status(a.status + t, 0, 0);
       continue;
@@ -104,8 +104,9 @@ template <class L, class Model>
     const int slipping_bits = L::bits(r.slipping);
     const V fx = L::keep(touching, force.x), fy = L::keep(touching, force.y),
             fz = L::keep(touching, force.z);
-    L::store_sides(a.i_side + t, nullptr, fx, fy, fz, L::keep(touching, torque_i.x),
-                   L::keep(touching, torque_i.y), L::keep(touching, torque_i.z));
+    L::store_sides(a.i_side + (t - a.i_side_first), nullptr, fx, fy, fz,
+                   L::keep(touching, torque_i.x), L::keep(touching, torque_i.y),
+                   L::keep(touching, torque_i.z));
     L::store_sides(a.j_side, a.j_slot + t, fx, fy, fz, L::keep(touching, L::negate(torque_j.x)),
                    L::keep(touching, L::negate(torque_j.y)),
                    L::keep(touching, L::negate(torque_j.z)));

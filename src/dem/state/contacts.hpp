@@ -78,7 +78,9 @@ struct CandidateLanes {
   /// stays the state of record between runs.
   std::vector<Real> xi_x, xi_y, xi_z;
   std::vector<ContactStatus> status;
-  /// Per-step results for i, in list order (the bead pass reads bead i's run of them).
+  /// Per-step results for i, in list order (the bead pass reads bead i's run of them). The
+  /// stepper may fold them into rings that follow the slots in this array
+  /// (dem/i_side_layout.hpp); a recorded evaluation leaves every record at its slot.
   std::vector<SideResult> i_side;
   /// Per-step results for j, in j's order (ContactCandidates::as_j), so that the bead pass reads
   /// them contiguously too: candidate t's record belongs at j_slot[t]. Padding candidates own the

@@ -2,7 +2,7 @@
 grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_block_schedule.cpp
   test_contact_kernels.cpp
-  test_j_side_layout.cpp
+  test_result_layout.cpp
   test_motion_law.cpp
   test_neighbor_list.cpp
   test_pair_kernel.cpp

@@ -1,6 +1,8 @@
-// JSideLayout: the ring window in closed form on a chain of beads, and every record read back
-// intact when the force pass's order of writes and reads is played through the layout.
+// JSideLayout and ISideLayout: the ring window in closed form on a chain of beads, and every
+// record read back intact when the force pass's order of writes and reads is played through the
+// layouts.
 
+#include "dem/i_side_layout.hpp"
 #include "dem/j_side_layout.hpp"
 
 #include <gtest/gtest.h>
@@ -14,10 +16,11 @@ namespace {
 constexpr std::size_t kBlock = 2;
 
 /// A chain of n beads in which bead k has the candidates (k, k + d) for every d in `reach`
-/// (where k + d < n), in (i, j) order, with the j-side slots and first readers the stepper
-/// derives from such a list.
+/// (where k + d < n), in (i, j) order and padded to whole lane groups, with the j-side slots,
+/// lane groups and first readers the stepper derives from such a list.
 struct Chain {
   ContactCandidates c;
+  std::vector<std::size_t> groups;
   FirstReaders first_reader;
   std::size_t n = 0, blocks = 0;
 
@@ -35,67 +38,92 @@ struct Chain {
       c.first_of[k + 1] = Index(c.j.size());
     }
     const std::size_t m = c.j.size();
+    const std::size_t padded =
+        (m + CandidateLanes::kLanes - 1) / CandidateLanes::kLanes * CandidateLanes::kLanes;
+    c.lanes.i.resize(padded, 0);
+    c.lanes.j.resize(padded, 0);
     c.as_j_start.assign(n + 1, 0);
     for (Index j : c.j) ++c.as_j_start[std::size_t(j) + 1];
     for (std::size_t q = 0; q < n; ++q) c.as_j_start[q + 1] += c.as_j_start[q];
     c.as_j.resize(m);
     std::vector<Index> fill(c.as_j_start.begin(), c.as_j_start.end() - 1);
     for (std::size_t t = 0; t < m; ++t) c.as_j[std::size_t(fill[std::size_t(c.j[t])]++)] = Index(t);
-    c.lanes.j_slot.resize(m);
+    c.lanes.j_slot.resize(padded);
     for (std::size_t e = 0; e < m; ++e) c.lanes.j_slot[std::size_t(c.as_j[e])] = Index(e);
-    first_reader.resize(blocks + 1);
-    for (std::size_t q = 0; q <= blocks; ++q) first_reader[q] = q;
-    for (std::size_t t = 0; t < m; ++t) {
-      const std::size_t b = std::size_t(c.lanes.i[t]) / kBlock, q = std::size_t(c.j[t]) / kBlock;
-      for (std::size_t r = b; r <= q; ++r) first_reader[r] = std::min(first_reader[r], b);
-    }
+    for (std::size_t t = m; t < padded; ++t) c.lanes.j_slot[t] = Index(t);
+    groups = block_lane_groups(c, n, kBlock);
+    first_reader = first_readers(c, groups, kBlock);
   }
 };
 
-TEST(JSideLayout, WindowIsTheSlotsFromABlockToTheFarthestBeadReadUpToIt) {
-  // Bead k reads k + 1, k + 2 and k + 5: the kernels up to block b (beads 2b, 2b + 1) read up to
-  // bead 2b + 6, in block b + 3, so the live beads are 2b .. 2b + 7; beads from 5 on have three
-  // j-side slots each, hence 8 x 3 = 24.
+TEST(ResultLayout, WindowIsTheRecordsFromABlockToTheFarthestBeadReadUpToIt) {
+  // Bead k reads k + 1, k + 2 and k + 5, three candidates per bead, six per block. Block b's
+  // last lane group may hold block b + 1's candidates too (block 2's groups end at 24, after
+  // those of beads 6 and 7), so the kernels up to block b read up to bead 2b + 8, in block
+  // b + 4: the live beads are 2b .. 2b + 9, and beads from 5 on have three j-side slots each,
+  // hence 10 x 3 = 30.
   const Chain chain(40, {1, 2, 5});
-  EXPECT_EQ(j_side_window(chain.c, chain.first_reader, chain.n, kBlock), 24u);
+  EXPECT_EQ(live_record_window(chain.c.as_j_start, chain.first_reader, chain.n, kBlock), 30u);
   JSideLayout layout;
   lay_out_j_side(layout, chain.c, chain.first_reader, chain.n, kBlock, {0, chain.blocks});
   EXPECT_EQ(layout.ring_size, 32u);
   EXPECT_EQ(layout.ring_mask, 31);
-  EXPECT_EQ(layout.records, chain.c.size() + 32);
+  EXPECT_EQ(layout.records, chain.c.lanes.padded_size() + 32);
   // Asked for none, or when the ring would be as long as the list, every record keeps its slot.
   lay_out_j_side(layout, chain.c, chain.first_reader, chain.n, kBlock, {0, chain.blocks}, false);
   EXPECT_EQ(layout.ring_size, 0u);
   EXPECT_EQ(layout.record, chain.c.lanes.j_slot);
+  // One run going up updates each block after its kernel: live are a block's six records and
+  // the rest of the last lane group its kernel writes, at most 12 (block 2: records 12 to 23),
+  // so a ring of 16.
+  lay_out_j_side(layout, chain.c, chain.first_reader, chain.n, kBlock, {0, chain.blocks});
+  ISideLayout i_layout;
+  lay_out_i_side(i_layout, chain.c, chain.groups, chain.first_reader, layout, chain.n, kBlock);
+  EXPECT_EQ(i_layout.ring_size, std::vector<std::size_t>{16});
+  EXPECT_EQ(i_layout.records, chain.c.lanes.padded_size() + 16);
   const Chain wide(12, {1, 2, 5});
   lay_out_j_side(layout, wide.c, wide.first_reader, wide.n, kBlock, {0, wide.blocks});
   EXPECT_EQ(layout.ring_size, 0u);
 }
 
-/// Plays the stepper's force pass through `layout`: run 0 goes down from its top block when
+/// Plays the stepper's force pass through the layouts: run 0 goes down from its top block when
 /// there are several runs, the others up, one block of each run in turn (as if concurrent);
 /// a block's beads are updated once every kernel reading them is done, a run's waiting blocks
-/// after all runs. Every read must find the record its candidate wrote.
+/// after all runs. Every read must find the record its candidate wrote, on both sides.
 void expect_records_survive(const Chain& chain, const std::vector<std::size_t>& split) {
   SCOPED_TRACE(::testing::Message() << "runs " << split.size() - 1 << ", first split " << split[1]);
-  JSideLayout layout;
-  lay_out_j_side(layout, chain.c, chain.first_reader, chain.n, kBlock, split);
-  ASSERT_GT(layout.ring_size, 0u);
+  JSideLayout j;
+  ISideLayout i;
+  lay_out_j_side(j, chain.c, chain.first_reader, chain.n, kBlock, split);
+  lay_out_i_side(i, chain.c, chain.groups, chain.first_reader, j, chain.n, kBlock);
+  ASSERT_GT(j.ring_size, 0u);
   const ContactCandidates& c = chain.c;
-  std::vector<long> memory(layout.records, -1);
+  const std::size_t runs = split.size() - 1;
+  for (std::size_t r = 0; r < runs; ++r)
+    if (split[r + 1] - split[r] > 4) {
+      ASSERT_GT(i.ring_size[r], 0u) << "run " << r;
+    }
+  std::vector<long> j_memory(j.records, -1), i_memory(i.records, -1);
   const auto write_block = [&](std::size_t b) {
-    for (Index t = c.first_of[b * kBlock]; t < c.first_of[std::min(chain.n, (b + 1) * kBlock)]; ++t)
-      memory[std::size_t(layout.record[std::size_t(t)])] = t;
+    for (std::size_t t = chain.groups[b]; t < chain.groups[b + 1]; ++t) {
+      i_memory[i.base[b] + (t & std::size_t(i.mask[b]))] = long(t);
+      if (t < c.size()) j_memory[std::size_t(j.record[t])] = long(t);
+    }
   };
   const auto read_block = [&](int run, std::size_t q) {
-    const std::size_t base = layout.base_of(run, q);
-    const Index mask = layout.mask_of(run, q);
-    for (std::size_t k = q * kBlock; k < std::min(chain.n, (q + 1) * kBlock); ++k)
+    const std::size_t base = j.base_of(run, q);
+    const Index mask = j.mask_of(run, q);
+    for (std::size_t k = q * kBlock; k < std::min(chain.n, (q + 1) * kBlock); ++k) {
       for (Index e = c.as_j_start[k]; e < c.as_j_start[k + 1]; ++e)
-        ASSERT_EQ(memory[base + std::size_t(e & mask)], c.as_j[std::size_t(e)])
-            << "bead " << k << ", slot " << e;
+        ASSERT_EQ(j_memory[base + std::size_t(e & mask)], c.as_j[std::size_t(e)])
+            << "bead " << k << ", j slot " << e;
+      for (Index e = c.first_of[k]; e < c.first_of[k + 1]; ++e) {
+        const std::size_t w = std::size_t(e) < chain.groups[q] ? i.lower_writer[q] : q;
+        ASSERT_EQ(i_memory[i.base[w] + std::size_t(e & i.mask[w])], e)
+            << "bead " << k << ", i slot " << e;
+      }
+    }
   };
-  const std::size_t runs = split.size() - 1;
   std::vector<std::size_t> next(runs), updated(runs);
   for (std::size_t r = 0; r < runs; ++r) {
     next[r] = r == 0 && runs > 1 ? split[1] : split[r];
@@ -114,16 +142,16 @@ void expect_records_survive(const Chain& chain, const std::vector<std::size_t>& 
         if (next[r] == split[r + 1]) continue;
         const std::size_t b = next[r]++;
         write_block(b);
-        if (b >= layout.waiting_end[r]) read_block(int(r), b);
+        if (b >= j.waiting_end[r]) read_block(int(r), b);
       }
       busy = true;
     }
   }
   for (std::size_t r = 1; r < runs; ++r)
-    for (std::size_t q = split[r]; q < layout.waiting_end[r]; ++q) read_block(int(r), q);
+    for (std::size_t q = split[r]; q < j.waiting_end[r]; ++q) read_block(int(r), q);
 }
 
-TEST(JSideLayout, EveryRecordIsReadAsWrittenForAnySplit) {
+TEST(ResultLayout, EveryRecordIsReadAsWrittenForAnySplit) {
   const Chain chain(80, {1, 2, 5, 7});
   expect_records_survive(chain, {0, chain.blocks});
   for (std::size_t s = 1; s < chain.blocks; s += 3)
