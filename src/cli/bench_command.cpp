@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <string>
 
 #include "cli/option_checks.hpp"
 #include "core/error.hpp"
@@ -163,6 +164,13 @@ int run_bench(const RunOptions& o) {
         "  thread runs busy %.1f %% of the force passes (x %d threads), passes %.1f %% of "
         "the wall time\n",
         100 * t.force_runs_thread / (o.threads * t.forces), o.threads, 100 * t.forces / seconds);
+  // Result records per thread run's ring (0: the records keep their slots of the thin list).
+  const dem::JSideLayout& j_layout = stepper.j_side_layout();
+  std::string i_rings;
+  for (std::size_t ring : stepper.i_side_layout().ring_size)
+    i_rings += (i_rings.empty() ? "" : " / ") + std::to_string(ring);
+  std::printf("  result rings per run: j sides %zu, i sides %s records (of %zu candidates)\n",
+              j_layout.ring_size, i_rings.c_str(), stepper.candidates().size());
   std::printf("  ns per contact-update %.2f, ns per neighbour pair %.2f\n",
               1e9 * seconds / (double(o.steps) * contacts),
               1e9 * seconds / (double(o.steps) * double(s.pairs.size())));
