@@ -8,8 +8,8 @@
 // live at once: a kernel reads beads at most a few layers above its own, and a block's beads are
 // updated (their records read) as soon as the kernels that read them are done (the stepper's
 // force pass). So each run keeps its records in a ring, slot s at ring position s mod R, with R
-// a power of two no smaller than the widest window; the ring stays in cache and the bytes never
-// reach memory. Two kinds of records keep their slot in the full array:
+// a power of two no smaller than the widest window, and the ring (1.5 MB at 65,600 beads) stays
+// in cache. Two kinds of records keep their slot in the full array:
 //
 //  * those of a run's first blocks that earlier runs read: they wait for those runs' kernels,
 //    which run concurrently, so their lifetime is not the window's;
