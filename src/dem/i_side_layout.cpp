@@ -15,28 +15,23 @@ void lay_out_i_side(ISideLayout& out, const ContactCandidates& c,
   out.lower_writer.resize(blocks);
   out.ring_size.assign(runs, 0);
   out.records = padded;
-  std::vector<std::size_t> run_of(blocks);
-  for (std::size_t r = 0; r < runs; ++r)
-    for (std::size_t q = j.split[r]; q < j.split[r + 1]; ++q) run_of[q] = r;
   // A kernel keeps its records at their slots where a waiting block, or another run, reads any.
   std::vector<bool> keep(blocks, false);
   for (std::size_t q = 0, below = blocks; q < blocks; ++q) {
     out.lower_writer[q] = below == blocks ? q : below;
     if (block_groups[q] < block_groups[q + 1]) below = q;
     const std::size_t w = out.lower_writer[q];
-    const bool waiting = q < j.waiting_end[run_of[q]];
+    const bool waiting = q < j.waiting_end[std::size_t(j.run_of[q])];
     if (waiting) keep[q] = true;
-    if (w != q && (waiting || run_of[w] != run_of[q])) keep[w] = true;
+    if (w != q && (waiting || j.run_of[w] != j.run_of[q])) keep[w] = true;
   }
   if (!rings) return;
-  const std::size_t descending_window =
-      live_record_window(c.first_of, first_reader, n, block) + kLanes;
   for (std::size_t r = 0; r < runs; ++r) {
     // A run going up updates a block right after its kernel: live are the records from the
     // block's first to the end of its lane groups. The first of several runs goes down.
     std::size_t window = 0;
     if (r == 0 && runs > 1) {
-      window = descending_window;
+      window = live_record_window(c.first_of, first_reader, n, block) + kLanes;
     } else {
       for (std::size_t b = j.split[r]; b < j.split[r + 1]; ++b)
         window =

@@ -59,12 +59,12 @@ void lay_out_j_side(JSideLayout& out, const ContactCandidates& c, const FirstRea
             "lay_out_j_side: the runs must cover the blocks");
   out.split = split;
   out.waiting_end.assign(runs, 0);
-  std::vector<int> run_of(split.back());
+  out.run_of.resize(split.back());
   for (std::size_t t = 0; t < runs; ++t) {
     std::size_t wait = split[t];
     while (t > 0 && wait < split[t + 1] && first_reader[wait] < split[t]) ++wait;
     out.waiting_end[t] = wait;
-    for (std::size_t q = split[t]; q < split[t + 1]; ++q) run_of[q] = int(t);
+    for (std::size_t q = split[t]; q < split[t + 1]; ++q) out.run_of[q] = int(t);
   }
   std::size_t ring = 1;
   const std::size_t window =
@@ -92,7 +92,7 @@ void lay_out_j_side(JSideLayout& out, const ContactCandidates& c, const FirstRea
       continue;
     }
     const std::size_t q = std::size_t(lanes.j[t]) / block;
-    const int run = run_of[q];
+    const int run = out.run_of[q];
     out.record[t] = Index(out.base_of(run, q)) + (slot & out.mask_of(run, q));
   }
 }

@@ -36,6 +36,7 @@ struct JSideLayout {
   std::vector<std::size_t> split;
   /// Per run: its blocks [split[t], waiting_end[t]) are read by earlier runs (at their slots).
   std::vector<std::size_t> waiting_end;
+  std::vector<int> run_of;             ///< per block: the run it belongs to
   std::vector<std::size_t> ring_base;  ///< per run: its ring's first record
   /// Per candidate (padded size): the record the pair kernel writes.
   std::vector<Index> record;

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/threads.hpp"
@@ -626,13 +627,14 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       }
     });
     const bool drift = drift_next && !fault_.load(std::memory_order_relaxed);
-    std::vector<std::size_t> waiting;
-    for (const Deferred& d : deferred_)
-      for (std::size_t b = d.first; b < d.last; ++b) waiting.push_back(b);
+    std::vector<std::pair<int, std::size_t>> waiting;  // (run, block)
+    for (int r = 0; r < threads_; ++r)
+      for (std::size_t b = deferred_[std::size_t(r)].first; b < deferred_[std::size_t(r)].last; ++b)
+        waiting.emplace_back(r, b);
     if (!waiting.empty())
       tbb::parallel_for(std::size_t(0), waiting.size(), [&](std::size_t q) {
-        // A waiting block's records are at their slots.
-        bead_block(waiting[q], drift, Records{cand.lanes.j_side.data(), -1});
+        const auto [run, b] = waiting[q];
+        bead_block(b, drift, j_records(run, b));
       });
   }
   if (timing_)
