@@ -58,16 +58,20 @@ template <class Model>
                                  lever, 0.0, radius, xi);
 }
 
-/// Largest squared displacement of a block's beads since the thin list's build, measured from a
-/// single-precision copy of the positions then (16 bytes a bead to stream instead of 32 for a
-/// double copy; the rounding is accounted for in Stepper::rebuild_candidates).
+/// A bound on the largest squared displacement of a block's beads since the thin list's build,
+/// measured from a single-precision copy of the positions then (16 bytes a bead to stream instead
+/// of 32 for a double copy; the rounding is accounted for in Stepper::rebuild_candidates). The
+/// largest square of each axis is kept apart and the three are summed once per block: their sum
+/// bounds every bead's |d|^2, and the bead pass pays one vector maximum per bead instead of a
+/// horizontal sum. The bound only decides when the thin list is rebuilt, which changes no bit.
 struct DisplacementMax {
-  Real candidates = 0;
+  Row axis_sq{};  ///< entries 0-2: max d_x^2, d_y^2, d_z^2 [m^2]; entry 3 unused
   [[gnu::always_inline]] void add(Row x, FloatRow x_candidates) {
-    const Row d = xyz(x - __builtin_convertvector(x_candidates, Row));
+    const Row d = x - __builtin_convertvector(x_candidates, Row);
     const Row sq = d * d;
-    candidates = std::max(candidates, (sq[0] + sq[1]) + sq[2]);
+    axis_sq = sq > axis_sq ? sq : axis_sq;
   }
+  Real candidates() const { return (axis_sq[0] + axis_sq[1]) + axis_sq[2]; }
 };
 
 /// A result record's two rows: lo = (force, torque.x), hi = (torque.y, torque.z, 0, 0).
@@ -327,7 +331,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
                          store_row(bead.angular_velocity, w);
                          max.add(x, position_at_candidates_[k]);
                        }
-                       block_max_candidate_displacement_sq_[b] = max.candidates;
+                       block_max_candidate_displacement_sq_[b] = max.candidates();
                      });
     }
     const Real moved = std::sqrt(*std::max_element(block_max_candidate_displacement_sq_.begin(),
@@ -551,7 +555,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       store_row(bead.velocity, v);
       store_row(bead.angular_velocity, w);
     }
-    if (drift) block_max_candidate_displacement_sq_[b] = max.candidates;
+    if (drift) block_max_candidate_displacement_sq_[b] = max.candidates();
     for (int side = 0; side < 2; ++side) {
       block_wall_force_[side][b] = wall_force[side];
       block_wall_contacts_[side][b] = wall_contacts[side];
