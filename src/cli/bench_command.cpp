@@ -109,6 +109,7 @@ struct RunOptions {
   std::string simd;  // empty: GRAINSWEEP_SIMD or the widest available
   bool cell_order = true;
   bool result_rings = true;
+  bool pair_tables = true;
 };
 
 void apply_variant(dem::Material& m, const std::string& variant) {
@@ -125,6 +126,7 @@ int run_bench(const RunOptions& o) {
   dem::Stepper stepper(s, o.threads);
   if (!o.simd.empty()) stepper.set_pair_kernel_isa(dem::parse_pair_kernel_isa(o.simd, "--simd"));
   stepper.set_result_rings(o.result_rings);
+  stepper.set_pair_tables(o.pair_tables);
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
@@ -171,6 +173,10 @@ int run_bench(const RunOptions& o) {
     i_rings += (i_rings.empty() ? "" : " / ") + std::to_string(ring);
   std::printf("  result rings per run: j sides %zu, i sides %s records (of %zu candidates)\n",
               j_layout.ring_size, i_rings.c_str(), stepper.candidates().size());
+  std::printf("  contact constants: %s\n", !o.pair_tables ? "per candidate (as asked)"
+                                           : stepper.candidates().lanes.coded
+                                               ? "from the table of pair kinds"
+                                               : "per candidate (too many kinds of pair)");
   std::printf("  ns per contact-update %.2f, ns per neighbour pair %.2f\n",
               1e9 * seconds / (double(o.steps) * contacts),
               1e9 * seconds / (double(o.steps) * double(s.pairs.size())));
@@ -236,6 +242,9 @@ void add_bench_command(CLI::App& app) {
   run->add_flag("!--result-slots", r->result_rings,
                 "Keep every pair result record at its slot of the thin list instead of in "
                 "per-thread rings (same bits; for comparing the two)");
+  run->add_flag("!--constants-per-candidate", r->pair_tables,
+                "Read the contact constants per candidate instead of from the table of the "
+                "pair kinds (same bits; for comparing the two)");
   run->callback([r] { run_bench(*r); });
 
   add_bench_kernel_command(*bench);

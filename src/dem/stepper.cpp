@@ -431,7 +431,8 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     if (record) return Records{cand.lanes.i_side.data(), Index(-1)};
     return Records{cand.lanes.i_side.data() + i_layout_.base[writer], i_layout_.mask[writer]};
   };
-  const PairPass pair_pass = pair_pass_for<Model>(isa_);
+  if (!pair_tables_) pair_args.pair_code = nullptr;
+  const PairPass pair_pass = pair_pass_for<Model>(isa_, pair_args.pair_code != nullptr);
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
   const auto pair_block = [&](std::size_t b) {

@@ -74,6 +74,10 @@ class Stepper {
     result_rings_ = on;
     layout_current_ = false;
   }
+  /// Whether the pair pass reads the contact constants through a table of the thin list's
+  /// kinds of pair (CandidateLanes::coded, where it has few; on by default). Results do not
+  /// depend on it; off, for benchmarks, it reads them per candidate.
+  void set_pair_tables(bool on) { pair_tables_ = on; }
   /// The layouts of the last force pass (for tests and benchmarks).
   const JSideLayout& j_side_layout() const { return j_layout_; }
   const ISideLayout& i_side_layout() const { return i_layout_; }
@@ -118,7 +122,7 @@ class Stepper {
   /// schedule's runs (layout_current_: for the candidates as they are).
   JSideLayout j_layout_;
   ISideLayout i_layout_;
-  bool layout_current_ = false, result_rings_ = true;
+  bool layout_current_ = false, result_rings_ = true, pair_tables_ = true;
   /// Per thread run: its pair kernels that read the next runs' beads are done (this step).
   std::unique_ptr<std::atomic<bool>[]> reads_done_;
   struct RunTimes {

@@ -123,6 +123,29 @@ TEST(Determinism, ResultRingsGiveTheBytesOfSlots) {
   }
 }
 
+// The table of pair kinds changes speed only: the stepper that reads the constants through it
+// and one that reads them per candidate give the same bytes.
+TEST(Determinism, PairTablesGiveTheBytesOfPerCandidateConstants) {
+  for (int threads : {1, 3}) {
+    SCOPED_TRACE(threads);
+    dem::DemState coded = dense_scene(), per_candidate = dense_scene();
+    dem::Stepper coded_stepper(coded, threads), per_candidate_stepper(per_candidate, threads);
+    per_candidate_stepper.set_pair_tables(false);
+    coded_stepper.run(1500);
+    per_candidate_stepper.run(1500);
+    ASSERT_TRUE(coded_stepper.candidates().lanes.coded);
+    EXPECT_TRUE(same_bytes(coded.particles.position, per_candidate.particles.position));
+    EXPECT_TRUE(same_bytes(coded.particles.velocity, per_candidate.particles.velocity));
+    EXPECT_TRUE(
+        same_bytes(coded.particles.angular_velocity, per_candidate.particles.angular_velocity));
+    EXPECT_TRUE(same_bytes(coded.particles.force, per_candidate.particles.force));
+    EXPECT_TRUE(same_bytes(coded.particles.torque, per_candidate.particles.torque));
+    EXPECT_TRUE(same_bytes(coded.pairs.tangential_displacement,
+                           per_candidate.pairs.tangential_displacement));
+    EXPECT_EQ(coded.rebuild_count, per_candidate.rebuild_count);
+  }
+}
+
 // The pair kernel's instruction set changes speed only: AVX2 and AVX-512 (where the CPU has it)
 // give the same bytes, so a campaign cached or checkpointed on one node resumes on another.
 TEST(Determinism, Avx2AndAvx512KernelsGiveIdenticalBytes) {

@@ -3,6 +3,8 @@
 #include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 
 #include "dem/contact/mixing.hpp"
 
@@ -10,6 +12,46 @@ namespace gs::dem {
 
 namespace {
 constexpr std::size_t kBlock = 256;  // beads per task; fixed, so the output never depends on it
+
+bool same_bits(Real a, Real b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+}  // namespace
+
+void code_pair_constants(CandidateLanes& l, std::size_t candidates) {
+  PairTable& table = l.pair_table;
+  table = PairTable{};
+  l.coded = false;
+  const auto matches = [&](std::size_t code, std::size_t t) {
+    return same_bits(table.radius_sum[code], l.radius_sum[t]) &&
+           same_bits(table.normal[code], l.normal[t]) &&
+           same_bits(table.damping[code], l.damping[t]) &&
+           same_bits(table.rolling_lever[code], l.rolling_lever[t]);
+  };
+  std::size_t kinds = 0, last = 0;  // codes 1..kinds are in use; last: the previous candidate's
+  for (std::size_t t = 0; t < candidates; ++t) {
+    std::size_t code = last;
+    if (code == 0 || !matches(code, t)) {
+      code = 1;
+      while (code <= kinds && !matches(code, t)) ++code;
+      if (code > kinds) {
+        if (code == PairTable::kEntries) {
+          std::fill(l.pair_code.begin(), l.pair_code.end(), std::uint8_t(0));
+          table = PairTable{};
+          return;
+        }
+        kinds = code;
+        table.radius_sum[code] = l.radius_sum[t];
+        table.normal[code] = l.normal[t];
+        table.damping[code] = l.damping[t];
+        table.rolling_lever[code] = l.rolling_lever[t];
+      }
+    }
+    l.pair_code[t] = std::uint8_t(code);
+    last = code;
+  }
+  l.coded = true;
 }
 
 void build_contact_candidates(const DemState& s, const ContactConstants& c,
@@ -66,6 +108,7 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
     l.xi_z[t] = xi.z();
     l.status[t] = pairs.status[k];
   });
+  code_pair_constants(l, m);
   out.as_j_start.assign(n + 1, 0);
   for (Index j : out.j) ++out.as_j_start[j + 1];
   for (std::size_t q = 0; q < n; ++q) out.as_j_start[q + 1] += out.as_j_start[q];

@@ -13,4 +13,9 @@ namespace gs::dem {
 void build_contact_candidates(const DemState& state, const ContactConstants& constants,
                               ContactCandidates& out);
 
+/// Codes the constants of the first `candidates` candidates of `lanes` into lanes.pair_table
+/// (CandidateLanes::coded) where they take at most PairTable::kEntries - 1 distinct values, bit
+/// for bit, in the order they first appear; else leaves lanes uncoded. The padding keeps code 0.
+void code_pair_constants(CandidateLanes& lanes, std::size_t candidates);
+
 }  // namespace gs::dem

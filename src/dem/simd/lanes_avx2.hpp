@@ -36,6 +36,20 @@ struct Avx2Lanes {
     std::memcpy(&bytes, p, sizeof bytes);
     return _mm256_cvtepi32_pd(_mm_cvtepi8_epi32(_mm_cvtsi32_si128(bytes)));
   }
+  /// Four PairTable codes as 32-bit indices.
+  using Code = __m128i;
+  GS_LANES_INLINE static Code load_code(const std::uint8_t* p) {
+    std::int32_t bytes;
+    std::memcpy(&bytes, p, sizeof bytes);
+    return _mm_cvtepu8_epi32(_mm_cvtsi32_si128(bytes));
+  }
+  /// table[code] per lane (a gather from the table, which stays in the first-level cache).
+  GS_LANES_INLINE static V lookup(const Real* table, Code code) {
+    // The masked form, whose source operand is given: GCC 12's plain form starts from an
+    // undefined value and warns wherever it is inlined.
+    const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), table, code, all, sizeof(Real));
+  }
   GS_LANES_INLINE static void store(Real* p, V v) { _mm256_storeu_pd(p, v); }
   GS_LANES_INLINE static V sqrt(V a) { return _mm256_sqrt_pd(a); }
   GS_LANES_INLINE static V min(V a, V b) { return _mm256_min_pd(a, b); }

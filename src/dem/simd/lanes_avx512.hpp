@@ -29,6 +29,15 @@ struct Avx512Lanes {
     return _mm512_cvtepi32_pd(
         _mm256_cvtepi8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p))));
   }
+  /// Eight PairTable codes, as the indices of a permutation.
+  using Code = __m512i;
+  [[gnu::always_inline]] static Code load_code(const std::uint8_t* p) {
+    return _mm512_cvtepu8_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
+  }
+  /// table[code] per lane: the eight-entry table is one register.
+  [[gnu::always_inline]] static V lookup(const Real* table, Code code) {
+    return _mm512_permutexvar_pd(code, _mm512_load_pd(table));
+  }
   [[gnu::always_inline]] static void store(Real* p, V v) { _mm512_storeu_pd(p, v); }
   [[gnu::always_inline]] static V sqrt(V a) { return _mm512_sqrt_pd(a); }
   [[gnu::always_inline]] static V min(V a, V b) { return _mm512_min_pd(a, b); }

@@ -33,6 +33,9 @@ struct ScalarLanes {
   static V set1(Real x) { return V{x, x}; }
   static V load(const Real* p) { return V{*p, *p}; }
   static V load_small(const std::int8_t* p) { return V{Real(*p), Real(*p)}; }
+  using Code = std::size_t;  ///< a PairTable code
+  static Code load_code(const std::uint8_t* p) { return *p; }
+  static V lookup(const Real* table, Code code) { return set1(table[code]); }
   static void store(Real* p, V v) { *p = v[0]; }
   // A vector square root where the target has one: built lane by lane, the value would leave the
   // vector domain and the products using it could be fused differently.

@@ -36,6 +36,10 @@ struct PairKernelArgs {
   Real box_x = 0, box_z = 0;  ///< [m]
   const Real *radius_sum = nullptr, *normal = nullptr, *damping = nullptr;
   const Real* rolling_lever = nullptr;
+  /// The same constants as codes into a table (CandidateLanes::coded), read by the coded passes
+  /// instead of the four arrays above.
+  const std::uint8_t* pair_code = nullptr;
+  const PairTable* pair_table = nullptr;
   Real *xi_x = nullptr, *xi_y = nullptr, *xi_z = nullptr;
   std::uint8_t* status = nullptr;  ///< ContactStatus values
   /// i_side points at candidate i_side_first's record (the stepper's rings place a range of

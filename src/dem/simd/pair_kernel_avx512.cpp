@@ -21,9 +21,9 @@ bool avx512_pair_kernel_built() {
   return true;
 }
 
-template <class Model>
+template <class Model, bool Coded>
 bool pair_range_avx512(const PairKernelArgs& a, std::size_t begin, std::size_t end) {
-  return pair_lanes<Avx512Lanes, Model>(a, begin, end);
+  return pair_lanes<Avx512Lanes, Model, Coded>(a, begin, end);
 }
 
 #else
@@ -34,28 +34,27 @@ bool avx512_pair_kernel_built() {
 
 // Never called (the stepper asks avx512_pair_kernel_built() first); defined so that the
 // dispatch links in every build.
-template <class Model>
+template <class Model, bool Coded>
 bool pair_range_avx512(const PairKernelArgs&, std::size_t, std::size_t) {
   return false;
 }
 
 #endif
 
-template bool pair_range_avx512<ContactModel<true, true, true>>(const PairKernelArgs&, std::size_t,
-                                                                std::size_t);
-template bool pair_range_avx512<ContactModel<true, true, false>>(const PairKernelArgs&, std::size_t,
-                                                                 std::size_t);
-template bool pair_range_avx512<ContactModel<true, false, true>>(const PairKernelArgs&, std::size_t,
-                                                                 std::size_t);
-template bool pair_range_avx512<ContactModel<true, false, false>>(const PairKernelArgs&,
-                                                                  std::size_t, std::size_t);
-template bool pair_range_avx512<ContactModel<false, true, true>>(const PairKernelArgs&, std::size_t,
-                                                                 std::size_t);
-template bool pair_range_avx512<ContactModel<false, true, false>>(const PairKernelArgs&,
-                                                                  std::size_t, std::size_t);
-template bool pair_range_avx512<ContactModel<false, false, true>>(const PairKernelArgs&,
-                                                                  std::size_t, std::size_t);
-template bool pair_range_avx512<ContactModel<false, false, false>>(const PairKernelArgs&,
-                                                                   std::size_t, std::size_t);
+// The sixteen passes of ModelVariant x {per-candidate constants, Coded}.
+#define GS_AVX512_PASSES(friction, damping, rolling)                                \
+  template bool pair_range_avx512<ContactModel<friction, damping, rolling>, false>( \
+      const PairKernelArgs&, std::size_t, std::size_t);                             \
+  template bool pair_range_avx512<ContactModel<friction, damping, rolling>, true>(  \
+      const PairKernelArgs&, std::size_t, std::size_t);
+GS_AVX512_PASSES(true, true, true)
+GS_AVX512_PASSES(true, true, false)
+GS_AVX512_PASSES(true, false, true)
+GS_AVX512_PASSES(true, false, false)
+GS_AVX512_PASSES(false, true, true)
+GS_AVX512_PASSES(false, true, false)
+GS_AVX512_PASSES(false, false, true)
+GS_AVX512_PASSES(false, false, false)
+#undef GS_AVX512_PASSES
 
 }  // namespace gs::dem

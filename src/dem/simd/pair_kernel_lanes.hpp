@@ -16,8 +16,9 @@ namespace gs::dem {
 
 /// Candidates [begin, end), L::width at a time (begin and end multiples of it, end at most the
 /// padded size). Returns true if a touching overlap exceeds a.overlap_limit times the smaller
-/// radius. Same results and fault rule as pair_range_scalar (pair_kernel.hpp).
-template <class L, class Model>
+/// radius. Same results and fault rule as pair_range_scalar (pair_kernel.hpp). Coded: the
+/// contact constants come from a.pair_table through a.pair_code (the same doubles).
+template <class L, class Model, bool Coded>
 [[gnu::always_inline]] inline bool pair_lanes(const PairKernelArgs& a, std::size_t begin,
                                               std::size_t end) {
   using V = typename L::V;
@@ -56,7 +57,16 @@ template <class L, class Model>
     const V3 d = {(x_i.x - x_j.x) + L::load_small(a.image_x + t) * box_x, (x_i.y - x_j.y) + zero,
                   (x_i.z - x_j.z) + L::load_small(a.image_z + t) * box_z};
     const V dist_sq = dot3(d, d);
-    const V radius_sum = L::load(a.radius_sum + t);
+    typename L::Code code{};
+    if constexpr (Coded) code = L::load_code(a.pair_code + t);
+    using Entries = const Real(PairTable::*)[PairTable::kEntries];
+    const auto constant = [&](Entries entries, const Real* per_candidate) {
+      if constexpr (Coded)
+        return L::lookup(a.pair_table->*entries, code);
+      else
+        return L::load(per_candidate + t);
+    };
+    const V radius_sum = constant(&PairTable::radius_sum, a.radius_sum);
     // Not (>=), unordered true: a NaN distance counts as touching, as in the scalar pass.
     const Mask touching = L::not_greater_equal(dist_sq, radius_sum * radius_sum);
     const int touching_bits = L::bits(touching);
@@ -85,11 +95,12 @@ template <class L, class Model>
     }
     c.lever_i = r_i - half * c.overlap;
     c.lever_j = r_j - half * c.overlap;
-    c.normal = L::load(a.normal + t);
+    c.normal = constant(&PairTable::normal, a.normal);
     c.damping = zero;
-    if constexpr (Model::has_damping) c.damping = L::load(a.damping + t);
+    if constexpr (Model::has_damping) c.damping = constant(&PairTable::damping, a.damping);
     c.rolling_lever = zero;
-    if constexpr (Model::has_rolling) c.rolling_lever = L::load(a.rolling_lever + t);
+    if constexpr (Model::has_rolling)
+      c.rolling_lever = constant(&PairTable::rolling_lever, a.rolling_lever);
     V3 xi = {zero, zero, zero};
     if constexpr (Model::has_friction)
       xi = {L::load(a.xi_x + t), L::load(a.xi_y + t), L::load(a.xi_z + t)};

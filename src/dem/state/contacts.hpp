@@ -14,6 +14,7 @@
 // bead j at the contact point, so the tangential force on i is -k_t xi. Should a reordering of
 // slots ever swap i and j, xi must be negated.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -54,6 +55,16 @@ struct alignas(16) SideResult {
   Real torque[3];  ///< [N m]
 };
 
+/// The contact constants of a thin list whose beads come in few kinds (the paper's two radii of
+/// one material give three): entry c of each array is the ContactCoefficients of the candidates
+/// of code c, and entry 0 is the inert padding's (all +0). The pair pass then streams one byte
+/// per candidate instead of 32; a table entry is the very double the per-candidate array holds.
+struct alignas(64) PairTable {
+  static constexpr std::size_t kEntries = 8;  ///< one AVX-512 register of doubles
+  Real radius_sum[kEntries] = {}, normal[kEntries] = {}, damping[kEntries] = {},
+       rolling_lever[kEntries] = {};
+};
+
 /// The thin list's per-candidate data in structure-of-arrays form, candidate order, for the
 /// vectorised pair pass (dem/simd/pair_kernel.hpp). Every array has padded_size() entries, a
 /// multiple of kLanes; the padding entries are the inert candidate i = j = 0, radius_sum = 0,
@@ -73,6 +84,12 @@ struct CandidateLanes {
   Real offset_x(std::size_t t) const { return Real(image_x[t]) * box_x; }
   Real offset_z(std::size_t t) const { return Real(image_z[t]) * box_z; }
   std::vector<Real> radius_sum, normal, damping, rolling_lever;  ///< see ContactCoefficients
+  /// Where the candidates' constants take at most PairTable::kEntries - 1 distinct values (bit
+  /// for bit), `coded` is set and candidate t's are entry pair_code[t] of pair_table; the arrays
+  /// above hold them all the same.
+  std::vector<std::uint8_t> pair_code;
+  PairTable pair_table;
+  bool coded = false;
   /// Working copy of the pair's history xi [m] and status, loaded from PairContacts when the list
   /// is built and stored back by the stepper (Stepper::store_pair_history), so that PairContacts
   /// stays the state of record between runs.
@@ -97,6 +114,9 @@ struct CandidateLanes {
     const std::size_t padded = (candidates + kLanes - 1) / kLanes * kLanes;
     for (auto* v : {&i, &j}) v->assign(padded, 0);
     for (auto* v : {&image_x, &image_z}) v->assign(padded, 0);
+    pair_code.assign(padded, 0);
+    pair_table = PairTable{};
+    coded = false;
     for (auto* v : {&radius_sum, &normal, &damping, &rolling_lever, &xi_x, &xi_y, &xi_z})
       v->assign(padded, 0.0);
     i_side.assign(padded, SideResult{});

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "dem/contact/contact_model.hpp"
 #include "dem/contact/mixing.hpp"
 #include "dem/material.hpp"
+#include "dem/neighbor/contact_candidates.hpp"
 #include "dem/simd/pair_kernel.hpp"
 #include "dem/simd/pair_kernel_avx512.hpp"
 #include "dem/simd/simd_level.hpp"
@@ -29,15 +31,19 @@ struct Scene {
 
 // Each candidate has its own two beads, at a distance drawn around contact (about a third open)
 // and through a periodic image offset, with a random history whose size spans sticking and
-// slipping.
-Scene make_scene(const ContactConstants& c, std::size_t candidates, std::uint64_t seed) {
+// slipping. radius_kinds > 0: the radii take that many values, so the constants take few.
+Scene make_scene(const ContactConstants& c, std::size_t candidates, std::uint64_t seed,
+                 std::size_t radius_kinds = 0) {
   Scene s;
   const CounterRng rng(seed, 0);
   std::uint64_t draw = 0;
   auto u = [&] { return rng.uniform(draw++) - 0.5; };  // in [-0.5, 0.5)
   const std::size_t beads = 2 * candidates;
   for (std::size_t k = 0; k < beads; ++k) {
-    s.radius.push_back(1.5e-4 * (1 + 0.4 * u()));
+    const Real spread = u();
+    s.radius.push_back(radius_kinds == 0
+                           ? 1.5e-4 * (1 + 0.4 * spread)
+                           : 1.5e-4 * (1 + 0.4 * Real(k % radius_kinds) / Real(radius_kinds)));
     s.mass.push_back(2500 * 4.18879 * std::pow(s.radius.back(), 3));
     s.position.push_back(Vec3(u(), u(), u()) * 1e-3);
     s.velocity.push_back(Vec3(u(), u(), u()) * 0.2);
@@ -199,6 +205,76 @@ TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
   check("avx2", &pair_range_avx2<Model>);
 #endif
   if (isa_available(PairKernelIsa::avx512)) check("avx512", &pair_range_avx512<Model>);
+}
+
+// Constants read through the table of pair kinds give the bits of the same constants read per
+// candidate, in every pass.
+TYPED_TEST(PairKernel, CodedConstantsGiveTheBitsOfPerCandidateOnes) {
+  using Model = TypeParam;
+  const ContactConstants c = make_contact_constants(Material{});
+  Scene scene = make_scene(c, 1003, 41, 3);
+  code_pair_constants(scene.lanes, scene.count);
+  ASSERT_TRUE(scene.lanes.coded);
+  EXPECT_GT(*std::max_element(scene.lanes.pair_code.begin(), scene.lanes.pair_code.end()), 2);
+  const std::vector<PairBead> beads = pack(scene);
+  for (PairKernelIsa isa : {PairKernelIsa::scalar, PairKernelIsa::avx2, PairKernelIsa::avx512}) {
+    if (!isa_available(isa)) continue;
+    SCOPED_TRACE(isa_name(isa));
+    CandidateLanes coded = scene.lanes, per_candidate = scene.lanes;
+    const PairKernelArgs coded_args = pair_kernel_args(c, 1e-7, 0.5, beads.data(), coded);
+    PairKernelArgs per_candidate_args = pair_kernel_args(c, 1e-7, 0.5, beads.data(), per_candidate);
+    ASSERT_NE(coded_args.pair_code, nullptr);
+    per_candidate_args.pair_code = nullptr;
+    pair_pass_for<Model>(isa, true)(coded_args, 0, coded.padded_size());
+    pair_pass_for<Model>(isa, false)(per_candidate_args, 0, per_candidate.padded_size());
+    const auto same = [](const auto& a, const auto& b) {
+      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
+    };
+    EXPECT_TRUE(same(coded.xi_x, per_candidate.xi_x));
+    EXPECT_TRUE(same(coded.xi_y, per_candidate.xi_y));
+    EXPECT_TRUE(same(coded.xi_z, per_candidate.xi_z));
+    EXPECT_TRUE(same(coded.status, per_candidate.status));
+    EXPECT_TRUE(same(coded.i_side, per_candidate.i_side));
+    EXPECT_TRUE(same(coded.j_side, per_candidate.j_side));
+  }
+}
+
+// Codes in order of first appearance, the padding's 0 kept, and no table once the constants
+// take more values than it has entries.
+TEST(PairTable, CodesUpToSevenKindsAndNoMore) {
+  for (std::size_t kinds : {1, 7, 8}) {
+    SCOPED_TRACE(kinds);
+    CandidateLanes l;
+    const std::size_t candidates = 45;
+    l.assign_zero(candidates);
+    for (std::size_t t = 0; t < candidates; ++t) {
+      const std::size_t kind = (t * 5) % kinds;
+      l.radius_sum[t] = 1e-4 * Real(1 + kind);
+      l.normal[t] = 2e6;
+      l.damping[t] = -3.0 * Real(1 + kind % 2);
+      l.rolling_lever[t] = 5e-5;
+    }
+    code_pair_constants(l, candidates);
+    EXPECT_EQ(l.coded, kinds < PairTable::kEntries);
+    for (std::size_t t = candidates; t < l.padded_size(); ++t) EXPECT_EQ(l.pair_code[t], 0);
+    if (!l.coded) {
+      for (std::uint8_t code : l.pair_code) EXPECT_EQ(code, 0);
+      continue;
+    }
+    std::size_t seen = 0;
+    for (std::size_t t = 0; t < candidates; ++t) {
+      const std::size_t code = l.pair_code[t];
+      ASSERT_GE(code, 1u);
+      ASSERT_LE(code, seen + 1);  // a new kind takes the next code
+      seen = std::max(seen, code);
+      EXPECT_EQ(l.pair_table.radius_sum[code], l.radius_sum[t]);
+      EXPECT_EQ(l.pair_table.normal[code], l.normal[t]);
+      EXPECT_EQ(l.pair_table.damping[code], l.damping[t]);
+      EXPECT_EQ(l.pair_table.rolling_lever[code], l.rolling_lever[t]);
+    }
+    EXPECT_EQ(seen, kinds);
+    EXPECT_EQ(l.pair_table.radius_sum[0], 0.0);  // the padding never touches
+  }
 }
 
 #ifdef __AVX2__
