@@ -159,6 +159,12 @@ void Stepper::prepare() {
     block_wall_contacts_[w].assign(blocks, 0);
   }
   block_max_candidate_displacement_sq_.assign(blocks, 0);
+  for (int w = 0; w < 2; ++w) {
+    block_wall_held_[w].assign(blocks, 0);
+    for (std::size_t k = 0; k < n; ++k)
+      if (s.wall_contacts.status[w][k] != ContactStatus::open)
+        block_wall_held_[w][k / kBeadBlock] = 1;
+  }
   // The material may have changed since the last call: all derived constants are recomputed.
   constants_ = make_contact_constants(s.material);
   wall_coefficients_.resize(n);
@@ -225,6 +231,16 @@ void Stepper::rebuild_candidates() {
   }
   candidate_rounding_ = std::sqrt(rounding_sq);
   candidate_list_offset_ = std::sqrt(list_offset_sq);
+  // Until the next build every bead stays within half the contact margin of where it is now
+  // (run_model rebuilds first); the whole margin leaves the other half for rounding.
+  const Real cover = state_.settings.contact_margin();
+  block_wall_reach_.assign(block_count(p.size()), WallReach{HUGE_VAL, -HUGE_VAL});
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    WallReach& reach = block_wall_reach_[k / kBeadBlock];
+    const Real y = p.position[k].y(), r = p.radius[k];
+    reach.low = std::min(reach.low, (y - r) - cover);
+    reach.high = std::max(reach.high, (y + r) + cover);
+  }
   block_groups_ = block_lane_groups(candidates_, p.size(), kBeadBlock);
   first_reader_ = first_readers(candidates_, block_groups_, kBeadBlock);
   layout_current_ = false;
@@ -462,29 +478,42 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     }
   }
   record_.valid = false;
-  const auto bead_block = [&](std::size_t b, bool drift, Records j_records) {
+  // walls: std::true_type where a bead of the block may touch a wall (may_touch_walls); the
+  // loop of the other blocks is compiled without the wall terms. Everything the loop reads
+  // through a capture or a member is read once, before it: its stores to the state (a status
+  // byte may alias anything) would otherwise make the compiler reload them for every bead.
+  const auto bead_block = [&](auto walls, std::size_t b, bool drift, Records j_records) {
+    constexpr bool kWalls = decltype(walls)::value;
     const std::size_t begin = b * kBeadBlock, end = std::min(n, begin + kBeadBlock);
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
+    bool wall_held[2] = {false, false};
     DisplacementMax max;
     // The block's i-side records below its own lane groups are where the kernel below put them.
     const Index own_groups = Index(block_groups_[b]);
     const Records i_lower = i_records(i_layout_.lower_writer[b]), i_own = i_records(b);
     const SideResult* j_side = j_records.base;
     const Index j_mask = j_records.mask;
+    const Index* const first_of = cand.first_of.data();
+    const Index* const as_j_start = cand.as_j_start.data();
+    PairBead* const beads = pair_beads_.data();
+    const FloatRow* const at_candidates = position_at_candidates_.data();
+    const Real wall_y[2] = {s.walls[bottom].y, s.walls[top].y};
+    const Real air_damping = c.air_damping;
+    const bool kick = second_half_kick, recorded = record, heavy = gravity;
     for (std::size_t k = begin; k < end; ++k) {
       // Each component summed in a fixed order: the i sides in list order, then the j sides
       // subtracted (an open candidate's stored +0 changes no bit). lo = (F, T.x), hi = (T.y,
       // T.z, unused).
       Row lo{}, hi{};
-      for (Index e = cand.first_of[k]; e < cand.first_of[k + 1]; ++e) {
+      for (Index e = first_of[k]; e < first_of[k + 1]; ++e) {
         Row a, c;
         const Records& i_side = e < own_groups ? i_lower : i_own;
         load_side(i_side.base[e & i_side.mask], a, c);
         lo += a;
         hi += c;
       }
-      for (Index e = cand.as_j_start[k]; e < cand.as_j_start[k + 1]; ++e) {
+      for (Index e = as_j_start[k]; e < as_j_start[k + 1]; ++e) {
         Row a, c;
         load_side(j_side[e & j_mask], a, c);
         lo -= a;
@@ -492,57 +521,60 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       }
       Row f = xyz(lo), t = Row{lo[3], hi[0], hi[1], 0.0};
       // During a run the bead's state lives in its record: rows x, r | v, 1/m | w, 1/I.
-      PairBead& bead = pair_beads_[k];
+      PairBead& bead = beads[k];
       Row x = load_row(bead.position), v = load_row(bead.velocity),
           w = load_row(bead.angular_velocity);
-      const Real r = x[3];
       bool wall_fault = false;
-      for (int side = 0; side < 2; ++side) {
-        const Real n_y = inward_normal_y(side);
-        const Real overlap = r - n_y * (x[1] - s.walls[side].y);
-        Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
-        if (overlap > 0) {
-          const ContactResult res =
-              wall_contact<Model>(c, wall_coefficients_[k], history_dt, n_y, overlap, r,
-                                  vec3(v) - wall_velocity[side], vec3(w), xi);
-          if (record) {
-            record_.wall_force[side][k] = res.force;
-            record_.wall_torque[side][k] = res.torque_i;
+      if constexpr (kWalls) {
+        const Real r = x[3];
+        for (int side = 0; side < 2; ++side) {
+          const Real n_y = inward_normal_y(side);
+          const Real overlap = r - n_y * (x[1] - wall_y[side]);
+          Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
+          if (overlap > 0) {
+            const ContactResult res =
+                wall_contact<Model>(c, wall_coefficients_[k], history_dt, n_y, overlap, r,
+                                    vec3(v) - wall_velocity[side], vec3(w), xi);
+            if (recorded) {
+              record_.wall_force[side][k] = res.force;
+              record_.wall_torque[side][k] = res.torque_i;
+            }
+            f += row(res.force);
+            t += row(res.torque_i);
+            wall_force[side] -= res.force;
+            ++wall_contacts[side];
+            s.wall_contacts.status[side][k] = res.status;
+            wall_held[side] = true;
+            if (overlap > overlap_limit * r) wall_fault = true;
+          } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
+            // Most beads are away from the walls: write only on the transition to open
+            // (an open contact's history is already zero).
+            if constexpr (Model::has_friction) xi.setZero();
+            s.wall_contacts.status[side][k] = ContactStatus::open;
           }
-          f += row(res.force);
-          t += row(res.torque_i);
-          wall_force[side] -= res.force;
-          ++wall_contacts[side];
-          s.wall_contacts.status[side][k] = res.status;
-          if (overlap > overlap_limit * r) wall_fault = true;
-        } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
-          // Most beads are away from the walls: write only on the transition to open
-          // (an open contact's history is already zero).
-          if constexpr (Model::has_friction) xi.setZero();
-          s.wall_contacts.status[side][k] = ContactStatus::open;
         }
       }
       const Row f_contact = f;
-      f += air_damping_force(c.air_damping, v);
+      f += air_damping_force(air_damping, v);
       // Adding a zero gravity force would change no bit (f is never -0).
-      if (gravity) f += row(p.mass[k] * s.settings.gravity);
+      if (heavy) f += row(p.mass[k] * s.settings.gravity);
       if constexpr (Loads) {
         f += load_force_[k];
         f = keep(f, load_keep_[k]);  // fix setforce: the held components are +0
       }
-      if (second_half_kick) half_kick(v, w, f, t, dt);
+      if (kick) half_kick(v, w, f, t, dt);
       // One test for all values: a sum is finite only if every term is (an overflow of the sum
       // would need magnitudes near 1e308, far outside any physical state).
       const Row sum = x + v + w;
       const bool finite = std::isfinite((sum[0] + sum[1]) + (sum[2] + sum[3]));
-      const bool bead_fault = wall_fault || !finite || x[1] < s.walls[0].y || x[1] > s.walls[1].y;
+      const bool bead_fault = wall_fault || !finite || x[1] < wall_y[0] || x[1] > wall_y[1];
       if (bead_fault) fault_.store(true, std::memory_order_relaxed);
       // Only a run's last step needs them (the next run's first kick, observables), and an
       // error report.
       if (!drift || bead_fault) {
         p.force[k] = vec3(f);
         p.torque[k] = vec3(t);
-        if (record) {
+        if (recorded) {
           record_.contact_force[k] = vec3(f_contact);
           record_.contact_torque[k] = vec3(t);
         }
@@ -550,7 +582,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       // A faulty bead keeps the state its fault was found in, for the error report.
       if (drift && !bead_fault) {
         half_kick_and_drift(x, v, w, f, t, dt);
-        max.add(x, position_at_candidates_[k]);
+        max.add(x, at_candidates[k]);
       }
       store_row(bead.position, x);
       store_row(bead.velocity, v);
@@ -560,7 +592,19 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     for (int side = 0; side < 2; ++side) {
       block_wall_force_[side][b] = wall_force[side];
       block_wall_contacts_[side][b] = wall_contacts[side];
+      if constexpr (kWalls) block_wall_held_[side][b] = wall_held[side];
     }
+  };
+  // A block needs the wall terms where a bead may touch a wall now (block_wall_reach_) or held
+  // a wall contact at the last evaluation, which may have to be opened.
+  const auto update_block = [&](std::size_t b, bool drift, Records j_records) {
+    const bool may_touch_walls = block_wall_reach_[b].low < s.walls[bottom].y ||
+                                 block_wall_reach_[b].high > s.walls[top].y ||
+                                 block_wall_held_[bottom][b] || block_wall_held_[top][b];
+    if (may_touch_walls)
+      bead_block(std::true_type{}, b, drift, j_records);
+    else
+      bead_block(std::false_type{}, b, drift, j_records);
   };
   deferred_.assign(std::size_t(threads_), Deferred{});
   run_times_.assign(std::size_t(threads_), RunTimes{});
@@ -600,7 +644,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
           if (b == last_reader_above) reads_done.store(true, std::memory_order_release);
           while (updated > first && first_reader_[updated - 1] >= b) {
             --updated;
-            bead_block(updated, drift, j_records(run, updated));
+            update_block(updated, drift, j_records(run, updated));
           }
         }
         deferred_[0] = Deferred{};
@@ -611,7 +655,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
         const std::size_t wait = j_layout_.waiting_end[std::size_t(run)];
         for (std::size_t b = first; b < last; ++b) {
           pair_step(b);
-          if (b >= wait) bead_block(b, drift, j_records(run, b));
+          if (b >= wait) update_block(b, drift, j_records(run, b));
         }
         reads_done.store(true, std::memory_order_release);
         bool earlier_done = true;
@@ -620,7 +664,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
         if (earlier_done) {
           const bool drift_waiting = drift && !fault_.load(std::memory_order_relaxed);
           for (std::size_t b = first; b < wait; ++b)
-            bead_block(b, drift_waiting, j_records(run, b));
+            update_block(b, drift_waiting, j_records(run, b));
           deferred_[std::size_t(run)] = Deferred{};
         } else {
           deferred_[std::size_t(run)] = Deferred{first, wait};
@@ -639,7 +683,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     if (!waiting.empty())
       tbb::parallel_for(std::size_t(0), waiting.size(), [&](std::size_t q) {
         const auto [run, b] = waiting[q];
-        bead_block(b, drift, j_records(run, b));
+        update_block(b, drift, j_records(run, b));
       });
   }
   if (timing_)

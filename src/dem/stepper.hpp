@@ -151,6 +151,15 @@ class Stepper {
   std::vector<Vec3> block_wall_force_[2];
   std::vector<Index> block_wall_contacts_[2];
   std::vector<Real> block_max_candidate_displacement_sq_;
+  // Per block, the lowest bead bottom and highest bead top at the thin list's build, widened
+  // by more than a bead moves before the next build: a block whose range lies between the walls
+  // touches neither until then, and its bead updates skip the wall terms.
+  struct WallReach {
+    Real low, high;  ///< [m]
+  };
+  std::vector<WallReach> block_wall_reach_;
+  // Per block and wall, whether a bead touched that wall at the last evaluation.
+  std::vector<std::uint8_t> block_wall_held_[2];
   std::atomic<bool> fault_{false};
 };
 
