@@ -565,8 +565,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       if (kick) half_kick(v, w, f, t, dt);
       // One test for all values: a sum is finite only if every term is (an overflow of the sum
       // would need magnitudes near 1e308, far outside any physical state).
-      const Row sum = x + v + w;
-      const bool finite = std::isfinite((sum[0] + sum[1]) + (sum[2] + sum[3]));
+      const bool finite = all_finite(x + v + w);
       const bool bead_fault = wall_fault || !finite || x[1] < wall_y[0] || x[1] > wall_y[1];
       if (bead_fault) fault_.store(true, std::memory_order_relaxed);
       // Only a run's last step needs them (the next run's first kick, observables), and an

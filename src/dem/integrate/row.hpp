@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <cstring>
 
-#ifdef __FMA__
+#if defined(__FMA__) || defined(__AVX__)
 #include <immintrin.h>
 #endif
 
@@ -61,6 +61,16 @@ using FloatRow = float __attribute__((vector_size(4 * sizeof(float))));
 /// r with the entries whose mask is zero set to +0.
 [[gnu::always_inline]] inline Row keep(Row r, RowBits mask) {
   return Row(RowBits(r) & mask);
+}
+
+/// Whether every entry of r is finite: r - r is +0 exactly there (NaN from an infinity or NaN).
+[[gnu::always_inline]] inline bool all_finite(Row r) {
+  const RowBits finite = (r - r) == Row{};
+#ifdef __AVX__
+  return _mm256_movemask_pd(__m256d(finite)) == 0xF;
+#else
+  return finite[0] && finite[1] && finite[2] && finite[3];
+#endif
 }
 
 [[gnu::always_inline]] inline Vec3 vec3(Row r) {
