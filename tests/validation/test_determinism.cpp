@@ -51,6 +51,18 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
+// The beads' state and forces, the pairs' histories and the rebuild count, byte for byte: what
+// two steppers that differ only in how they compute must agree on.
+void expect_same_state(const dem::DemState& a, const dem::DemState& b) {
+  EXPECT_TRUE(same_bytes(a.particles.position, b.particles.position));
+  EXPECT_TRUE(same_bytes(a.particles.velocity, b.particles.velocity));
+  EXPECT_TRUE(same_bytes(a.particles.angular_velocity, b.particles.angular_velocity));
+  EXPECT_TRUE(same_bytes(a.particles.force, b.particles.force));
+  EXPECT_TRUE(same_bytes(a.particles.torque, b.particles.torque));
+  EXPECT_TRUE(same_bytes(a.pairs.tangential_displacement, b.pairs.tangential_displacement));
+  EXPECT_EQ(a.rebuild_count, b.rebuild_count);
+}
+
 TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalBytes) {
   dem::DemState one = dense_scene(), two = dense_scene(), three = dense_scene();
   dem::Stepper(one, 1).run(1500);
@@ -112,14 +124,7 @@ TEST(Determinism, ResultRingsGiveTheBytesOfSlots) {
     EXPECT_LT(layout.ring_size * 4, ring_stepper.candidates().size());
     EXPECT_EQ(slot_stepper.j_side_layout().ring_size, 0u);
     for (std::size_t ring : ring_stepper.i_side_layout().ring_size) EXPECT_GT(ring, 0u);
-    EXPECT_TRUE(same_bytes(rings.particles.position, slots.particles.position));
-    EXPECT_TRUE(same_bytes(rings.particles.velocity, slots.particles.velocity));
-    EXPECT_TRUE(same_bytes(rings.particles.angular_velocity, slots.particles.angular_velocity));
-    EXPECT_TRUE(same_bytes(rings.particles.force, slots.particles.force));
-    EXPECT_TRUE(same_bytes(rings.particles.torque, slots.particles.torque));
-    EXPECT_TRUE(
-        same_bytes(rings.pairs.tangential_displacement, slots.pairs.tangential_displacement));
-    EXPECT_EQ(rings.rebuild_count, slots.rebuild_count);
+    expect_same_state(rings, slots);
   }
 }
 
@@ -134,15 +139,7 @@ TEST(Determinism, PairTablesGiveTheBytesOfPerCandidateConstants) {
     coded_stepper.run(1500);
     per_candidate_stepper.run(1500);
     ASSERT_TRUE(coded_stepper.candidates().lanes.coded);
-    EXPECT_TRUE(same_bytes(coded.particles.position, per_candidate.particles.position));
-    EXPECT_TRUE(same_bytes(coded.particles.velocity, per_candidate.particles.velocity));
-    EXPECT_TRUE(
-        same_bytes(coded.particles.angular_velocity, per_candidate.particles.angular_velocity));
-    EXPECT_TRUE(same_bytes(coded.particles.force, per_candidate.particles.force));
-    EXPECT_TRUE(same_bytes(coded.particles.torque, per_candidate.particles.torque));
-    EXPECT_TRUE(same_bytes(coded.pairs.tangential_displacement,
-                           per_candidate.pairs.tangential_displacement));
-    EXPECT_EQ(coded.rebuild_count, per_candidate.rebuild_count);
+    expect_same_state(coded, per_candidate);
   }
 }
 
