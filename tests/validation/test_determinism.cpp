@@ -63,6 +63,23 @@ void expect_same_state(const dem::DemState& a, const dem::DemState& b) {
   EXPECT_EQ(a.rebuild_count, b.rebuild_count);
 }
 
+// The dense scene run 1500 steps at 1 and 3 threads by a stepper as built and by one that
+// `other_way` sets to compute another way; `check` sees both steppers, then the states must be
+// the same bytes.
+template <class Setup, class Check>
+void expect_bytes_of_the_default(Setup other_way, Check check) {
+  for (int threads : {1, 3}) {
+    SCOPED_TRACE(threads);
+    dem::DemState as_built = dense_scene(), other = dense_scene();
+    dem::Stepper as_built_stepper(as_built, threads), other_stepper(other, threads);
+    other_way(other_stepper);
+    as_built_stepper.run(1500);
+    other_stepper.run(1500);
+    check(as_built_stepper, other_stepper);
+    expect_same_state(as_built, other);
+  }
+}
+
 TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalBytes) {
   dem::DemState one = dense_scene(), two = dense_scene(), three = dense_scene();
   dem::Stepper(one, 1).run(1500);
@@ -112,35 +129,25 @@ TEST(Determinism, OneTwoAndThreeThreadsGiveIdenticalBytes) {
 // the rings are in use here (a window of about three lattice layers against fourteen), with one
 // run and with the uneven, moving runs of three threads.
 TEST(Determinism, ResultRingsGiveTheBytesOfSlots) {
-  for (int threads : {1, 3}) {
-    SCOPED_TRACE(threads);
-    dem::DemState rings = dense_scene(), slots = dense_scene();
-    dem::Stepper ring_stepper(rings, threads), slot_stepper(slots, threads);
-    slot_stepper.set_result_rings(false);
-    ring_stepper.run(1500);
-    slot_stepper.run(1500);
-    const dem::JSideLayout& layout = ring_stepper.j_side_layout();
-    ASSERT_GT(layout.ring_size, 0u);
-    EXPECT_LT(layout.ring_size * 4, ring_stepper.candidates().size());
-    EXPECT_EQ(slot_stepper.j_side_layout().ring_size, 0u);
-    for (std::size_t ring : ring_stepper.i_side_layout().ring_size) EXPECT_GT(ring, 0u);
-    expect_same_state(rings, slots);
-  }
+  expect_bytes_of_the_default([](dem::Stepper& slots) { slots.set_result_rings(false); },
+                              [](const dem::Stepper& rings, const dem::Stepper& slots) {
+                                const dem::JSideLayout& layout = rings.j_side_layout();
+                                ASSERT_GT(layout.ring_size, 0u);
+                                EXPECT_LT(layout.ring_size * 4, rings.candidates().size());
+                                EXPECT_EQ(slots.j_side_layout().ring_size, 0u);
+                                for (std::size_t ring : rings.i_side_layout().ring_size)
+                                  EXPECT_GT(ring, 0u);
+                              });
 }
 
 // The table of pair kinds changes speed only: the stepper that reads the constants through it
 // and one that reads them per candidate give the same bytes.
 TEST(Determinism, PairTablesGiveTheBytesOfPerCandidateConstants) {
-  for (int threads : {1, 3}) {
-    SCOPED_TRACE(threads);
-    dem::DemState coded = dense_scene(), per_candidate = dense_scene();
-    dem::Stepper coded_stepper(coded, threads), per_candidate_stepper(per_candidate, threads);
-    per_candidate_stepper.set_pair_tables(false);
-    coded_stepper.run(1500);
-    per_candidate_stepper.run(1500);
-    ASSERT_TRUE(coded_stepper.candidates().lanes.coded);
-    expect_same_state(coded, per_candidate);
-  }
+  expect_bytes_of_the_default(
+      [](dem::Stepper& per_candidate) { per_candidate.set_pair_tables(false); },
+      [](const dem::Stepper& coded, const dem::Stepper&) {
+        ASSERT_TRUE(coded.candidates().lanes.coded);
+      });
 }
 
 // The pair kernel's instruction set changes speed only: AVX2 and AVX-512 (where the CPU has it)
@@ -156,11 +163,7 @@ TEST(Determinism, Avx2AndAvx512KernelsGiveIdenticalBytes) {
   wide_stepper.set_pair_kernel_isa(dem::PairKernelIsa::avx512);
   narrow_stepper.run(1500);
   wide_stepper.run(1500);
-  EXPECT_TRUE(same_bytes(narrow.particles.position, wide.particles.position));
-  EXPECT_TRUE(same_bytes(narrow.particles.velocity, wide.particles.velocity));
-  EXPECT_TRUE(same_bytes(narrow.particles.angular_velocity, wide.particles.angular_velocity));
-  EXPECT_TRUE(same_bytes(narrow.particles.force, wide.particles.force));
-  EXPECT_TRUE(same_bytes(narrow.pairs.tangential_displacement, wide.pairs.tangential_displacement));
+  expect_same_state(narrow, wide);
   EXPECT_TRUE(same_bytes(narrow.pairs.status, wide.pairs.status));
   EXPECT_EQ(std::memcmp(narrow.walls[dem::top].force.data(), wide.walls[dem::top].force.data(),
                         sizeof(Vec3)),
