@@ -21,6 +21,7 @@
 #include "dem/neighbor/contact_candidates.hpp"
 #include "dem/neighbor/neighbor_list.hpp"
 #include "dem/simd/pair_kernel.hpp"
+#include "dem/simd/wall_kernel.hpp"
 #include "dem/walls/wall_motion.hpp"
 
 namespace gs::dem {
@@ -41,21 +42,6 @@ template <class F>
 void for_each_block(std::size_t n, int threads, BlockSchedule& schedule, F&& body) {
   schedule.run(block_count(n), threads,
                [&](std::size_t b) { body(b, b * kBeadBlock, std::min(n, (b + 1) * kBeadBlock)); });
-}
-
-/// A bead touching a wall (a minority of beads): kept out of line so that the bead pass around
-/// it stays small enough for the compiler to inline everything else. The wall is a plane of the
-/// bead material with inward normal (0, n_y, 0). The tangential spring acts at lever R - delta/2,
-/// the rolling torque with lever R, as in LIGGGHTS 3.8 (surface_model_default.h,
-/// rolling_model_cdt.h: reff = radius for a wall); measured against it in ARCHITECTURE.md.
-template <class Model>
-[[gnu::noinline]] ContactResult wall_contact(const ContactConstants& c,
-                                             const ContactCoefficients& cc, Real dt, Real n_y,
-                                             Real overlap, Real radius, const Vec3& v_rel,
-                                             const Vec3& omega, Vec3& xi) {
-  const Real lever = radius - 0.5 * overlap;
-  return evaluate_contact<Model>(c, cc, dt, Vec3(0, n_y, 0), overlap, v_rel, omega, Vec3::Zero(),
-                                 lever, 0.0, radius, xi);
 }
 
 /// A bound on the largest squared displacement of a block's beads since the thin list's build,
@@ -449,6 +435,13 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   };
   if (!pair_tables_) pair_args.pair_code = nullptr;
   const PairPass pair_pass = pair_pass_for<Model>(isa_, pair_args.pair_code != nullptr);
+  const WallPass wall_pass = wall_pass_for<Model>(isa_);
+  const std::size_t wall_pass_lanes = wall_pass_width(isa_);
+  static_assert(WallBatch::kBeads == kBeadBlock, "a wall batch holds one block's contacts");
+  WallLawArgs wall_args[2];
+  for (int side = 0; side < 2; ++side)
+    wall_args[side] = WallLawArgs{history_dt, c.shear_to_normal,  c.tangential_damping_ratio,
+                                  c.friction, c.rolling_friction, inward_normal_y(side)};
   const Vec3 wall_velocity[2] = {Vec3(s.walls[0].velocity_x, s.walls[0].velocity_y, 0),
                                  Vec3(s.walls[1].velocity_x, s.walls[1].velocity_y, 0)};
   const auto pair_block = [&](std::size_t b) {
@@ -501,6 +494,45 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     const Real wall_y[2] = {s.walls[bottom].y, s.walls[top].y};
     const Real air_damping = c.air_damping;
     const bool kick = second_half_kick, recorded = record, heavy = gravity;
+    // The block's touching wall contacts go through the wall pass a lane group at a time
+    // (simd/wall_batch.hpp); the loop below takes their results bead by bead, in bead order.
+    WallBatch batch[2];
+    std::size_t next_contact[2] = {0, 0};
+    if constexpr (kWalls)
+      for (int side = 0; side < 2; ++side) {
+        WallBatch& gathered = batch[side];
+        const Real n_y = inward_normal_y(side);
+        std::size_t m = 0;
+        for (std::size_t k = begin; k < end; ++k) {
+          const PairBead& bead = beads[k];
+          const Real r = bead.radius;
+          const Real overlap = r - n_y * (bead.position[1] - wall_y[side]);
+          if (!(overlap > 0)) continue;
+          gathered.bead[m] = Index(k);
+          gathered.overlap[m] = overlap;
+          gathered.radius[m] = r;
+          gathered.v_x[m] = bead.velocity[0] - wall_velocity[side].x();
+          gathered.v_y[m] = bead.velocity[1] - wall_velocity[side].y();
+          gathered.v_z[m] = bead.velocity[2] - wall_velocity[side].z();
+          gathered.w_x[m] = bead.angular_velocity[0];
+          gathered.w_y[m] = bead.angular_velocity[1];
+          gathered.w_z[m] = bead.angular_velocity[2];
+          gathered.normal[m] = wall_coefficients_[k].normal;
+          gathered.damping[m] = wall_coefficients_[k].damping;
+          if constexpr (Model::has_friction) {
+            const Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
+            gathered.xi_x[m] = xi.x();
+            gathered.xi_y[m] = xi.y();
+            gathered.xi_z[m] = xi.z();
+          }
+          ++m;
+        }
+        gathered.count = m;
+        if (m > 0) {
+          gathered.pad(wall_pass_lanes);
+          wall_pass(wall_args[side], gathered);
+        }
+      }
     for (std::size_t k = begin; k < end; ++k) {
       // Each component summed in a fixed order: the i sides in list order, then the j sides
       // subtracted (an open candidate's stored +0 changes no bit). lo = (F, T.x), hi = (T.y,
@@ -528,24 +560,27 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       if constexpr (kWalls) {
         const Real r = x[3];
         for (int side = 0; side < 2; ++side) {
-          const Real n_y = inward_normal_y(side);
-          const Real overlap = r - n_y * (x[1] - wall_y[side]);
+          const WallBatch& contacts = batch[side];
+          std::size_t& e = next_contact[side];
           Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
-          if (overlap > 0) {
-            const ContactResult res =
-                wall_contact<Model>(c, wall_coefficients_[k], history_dt, n_y, overlap, r,
-                                    vec3(v) - wall_velocity[side], vec3(w), xi);
+          if (e < contacts.count && std::size_t(contacts.bead[e]) == k) {
+            const Vec3 force(contacts.force_x[e], contacts.force_y[e], contacts.force_z[e]);
+            const Vec3 torque(contacts.torque_x[e], contacts.torque_y[e], contacts.torque_z[e]);
+            if constexpr (Model::has_friction)
+              xi = Vec3(contacts.xi_x[e], contacts.xi_y[e], contacts.xi_z[e]);
             if (recorded) {
-              record_.wall_force[side][k] = res.force;
-              record_.wall_torque[side][k] = res.torque_i;
+              record_.wall_force[side][k] = force;
+              record_.wall_torque[side][k] = torque;
             }
-            f += row(res.force);
-            t += row(res.torque_i);
-            wall_force[side] -= res.force;
+            f += row(force);
+            t += row(torque);
+            wall_force[side] -= force;
             ++wall_contacts[side];
-            s.wall_contacts.status[side][k] = res.status;
+            s.wall_contacts.status[side][k] =
+                contacts.slipping[e] ? ContactStatus::slipping : ContactStatus::sticking;
             wall_held[side] = true;
-            if (overlap > overlap_limit * r) wall_fault = true;
+            if (contacts.overlap[e] > overlap_limit * r) wall_fault = true;
+            ++e;
           } else if (s.wall_contacts.status[side][k] != ContactStatus::open) {
             // Most beads are away from the walls: write only on the transition to open
             // (an open contact's history is already zero).

@@ -31,7 +31,8 @@ struct ContactResult {
   ContactStatus status;
 };
 
-/// One touching contact held in Eigen vectors: the walls' contacts, and tests. It is the law of
+/// One touching contact held in Eigen vectors: the reference of the wall pass
+/// (dem/simd/wall_kernel_lanes.hpp), and tests. It is the law of
 /// contact_law.hpp on the one-lane set of the bead pairs' fallback pass (ScalarLanes), so that it
 /// rounds as every pair pass does: the same inputs give the same bits as a bead pair. n points from
 /// the partner to i; v_rel = v_i

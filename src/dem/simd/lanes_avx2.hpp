@@ -28,6 +28,8 @@ struct Avx2Lanes {
   using Mask = __v4df;  // all ones or all zeros per lane
 
   GS_LANES_INLINE static V zero() { return _mm256_setzero_pd(); }
+  /// The mask of lanes all known to touch (the wall pass).
+  GS_LANES_INLINE static Mask all() { return Mask(_mm256_castsi256_pd(_mm256_set1_epi64x(-1))); }
   GS_LANES_INLINE static V set1(Real x) { return _mm256_set1_pd(x); }
   GS_LANES_INLINE static V load(const Real* p) { return _mm256_loadu_pd(p); }
   /// Four small integers as doubles.

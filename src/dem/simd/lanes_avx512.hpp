@@ -22,6 +22,8 @@ struct Avx512Lanes {
   using Mask = __mmask8;
 
   [[gnu::always_inline]] static V zero() { return _mm512_setzero_pd(); }
+  /// The mask of lanes all known to touch (the wall pass).
+  [[gnu::always_inline]] static Mask all() { return Mask(0xff); }
   [[gnu::always_inline]] static V set1(Real x) { return _mm512_set1_pd(x); }
   [[gnu::always_inline]] static V load(const Real* p) { return _mm512_loadu_pd(p); }
   /// Eight small integers as doubles.

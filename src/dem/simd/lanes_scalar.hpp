@@ -1,6 +1,6 @@
 #pragma once
 // One candidate per step: the lane operations of pair_kernel_lanes.hpp on plain doubles, so that
-// the pass for CPUs without AVX2 (and GRAINSWEEP_SIMD=scalar), and every wall contact
+// the passes for CPUs without AVX2 (and GRAINSWEEP_SIMD=scalar), and the one-contact law
 // (evaluate_contact, dem/contact/contact_model.hpp), are the same source as the vector passes,
 // not a second statement of the contact law. Each operation is the IEEE operation the
 // vector lane sets do per lane (keep and select give the same bits as their bitwise vector

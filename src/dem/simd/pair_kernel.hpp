@@ -10,8 +10,9 @@
 //    AVX-512 (see simd_level.hpp).
 //
 // All three give the same bits (tests/unit/dem/test_pair_kernel.cpp). The law is
-// dem/contact/contact_law.hpp; a wall contact evaluates it on the one-lane set (evaluate_contact,
-// dem/contact/contact_model.hpp), which the same test checks this pass against.
+// dem/contact/contact_law.hpp, which the one-contact form (evaluate_contact,
+// dem/contact/contact_model.hpp) evaluates on the one-lane set; the same test checks this pass
+// against it, and the wall pass (wall_kernel.hpp) is the same law on bead-wall contacts.
 //
 // Per candidate t of pair (i, j) both evaluate, with d = x_i - x_j + image offset,
 //   touching iff not (|d|^2 >= (r_i + r_j)^2);  otherwise every result is +0, xi = 0, open.

@@ -9,5 +9,6 @@ grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_period_servo.cpp
   test_random_packing.cpp
   test_tile.cpp
+  test_wall_kernel.cpp
   test_observables.cpp
 )

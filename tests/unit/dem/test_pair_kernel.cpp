@@ -10,6 +10,7 @@
 #include <cstring>
 #include <vector>
 
+#include "contact_models.hpp"
 #include "core/rng.hpp"
 #include "dem/contact/contact_model.hpp"
 #include "dem/contact/mixing.hpp"
@@ -106,12 +107,7 @@ bool close(Real a, Real b, Real scale) {
 template <class Model>
 class PairKernel : public ::testing::Test {};
 
-using Models =
-    ::testing::Types<ContactModel<true, true, true>, ContactModel<true, true, false>,
-                     ContactModel<true, false, true>, ContactModel<true, false, false>,
-                     ContactModel<false, true, true>, ContactModel<false, true, false>,
-                     ContactModel<false, false, true>, ContactModel<false, false, false>>;
-TYPED_TEST_SUITE(PairKernel, Models);
+TYPED_TEST_SUITE(PairKernel, AllContactModels);
 
 TYPED_TEST(PairKernel, MatchesTheScalarContactLaw) {
   using Model = TypeParam;
