@@ -83,7 +83,7 @@ void build_contact_candidates(const DemState& s, const ContactConstants& c,
   for (std::size_t i = 0; i < n; ++i) out.first_of[i + 1] = out.first_of[i] + count[i];
   out.j.resize(m);
   CandidateLanes& l = out.lanes;
-  l.assign_zero(m);
+  l.resize_for_fill(m);
   l.box_x = s.box.lx();
   l.box_z = s.box.lz();
   const std::size_t padded = l.padded_size();

@@ -14,6 +14,7 @@
 // bead j at the contact point, so the tangential force on i is -k_t xi. Should a reordering of
 // slots ever swap i and j, xi must be negated.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -107,6 +108,31 @@ struct CandidateLanes {
   std::vector<Index> j_slot;
 
   std::size_t padded_size() const { return i.size(); }
+
+  /// Room for `candidates` rounded up to whole lane groups, for a caller that then writes the
+  /// inputs and history of every real candidate (build_contact_candidates): only the padding
+  /// candidates are set, to the inert zeros of assign_zero, and the result records keep what
+  /// they hold, since every pass writes each record it reads. A list's rebuild then does not
+  /// stream all its arrays one more time (at 65,600 beads 28 MB, measured 2.4 ms a build).
+  void resize_for_fill(std::size_t candidates) {
+    const std::size_t padded = (candidates + kLanes - 1) / kLanes * kLanes;
+    const auto fit = [&](auto& v, auto inert) {
+      v.resize(padded);
+      std::fill(v.begin() + std::ptrdiff_t(candidates), v.end(), inert);
+    };
+    fit(i, Index(0));
+    fit(j, Index(0));
+    fit(image_x, std::int8_t(0));
+    fit(image_z, std::int8_t(0));
+    fit(pair_code, std::uint8_t(0));
+    pair_table = PairTable{};
+    coded = false;
+    for (auto* v : {&radius_sum, &normal, &damping, &rolling_lever, &xi_x, &xi_y, &xi_z})
+      fit(*v, 0.0);
+    fit(status, ContactStatus::open);
+    i_side.resize(padded);
+    j_side.resize(padded);
+  }
 
   /// Room for `candidates` rounded up to whole lane groups, every array zero filled: the inert
   /// padding candidate, and a zero start for the per-step results. j_slot is left to the caller.
