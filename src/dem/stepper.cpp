@@ -44,6 +44,40 @@ void for_each_block(std::size_t n, int threads, BlockSchedule& schedule, F&& bod
                [&](std::size_t b) { body(b, b * kBeadBlock, std::min(n, (b + 1) * kBeadBlock)); });
 }
 
+/// Gathers the touching contacts of beads [begin, end) with the wall at height wall_y (inward
+/// normal (0, n_y, 0), moving at wall_velocity) into `out` for the wall pass; `history` is the
+/// beads' tangential histories against that wall (read only with friction).
+template <bool Friction>
+void gather_wall_contacts(WallBatch& out, const PairBead* beads, std::size_t begin, std::size_t end,
+                          Real n_y, Real wall_y, const Vec3& wall_velocity,
+                          const ContactCoefficients* coefficients, const Vec3* history) {
+  std::size_t m = 0;
+  for (std::size_t k = begin; k < end; ++k) {
+    const PairBead& bead = beads[k];
+    const Real r = bead.radius;
+    const Real overlap = r - n_y * (bead.position[1] - wall_y);
+    if (!(overlap > 0)) continue;
+    out.bead[m] = Index(k);
+    out.overlap[m] = overlap;
+    out.radius[m] = r;
+    out.v_x[m] = bead.velocity[0] - wall_velocity.x();
+    out.v_y[m] = bead.velocity[1] - wall_velocity.y();
+    out.v_z[m] = bead.velocity[2] - wall_velocity.z();
+    out.w_x[m] = bead.angular_velocity[0];
+    out.w_y[m] = bead.angular_velocity[1];
+    out.w_z[m] = bead.angular_velocity[2];
+    out.normal[m] = coefficients[k].normal;
+    out.damping[m] = coefficients[k].damping;
+    if constexpr (Friction) {
+      out.xi_x[m] = history[k].x();
+      out.xi_y[m] = history[k].y();
+      out.xi_z[m] = history[k].z();
+    }
+    ++m;
+  }
+  out.count = m;
+}
+
 /// A bound on the largest squared displacement of a block's beads since the thin list's build,
 /// measured from a single-precision copy of the positions then (16 bytes a bead to stream instead
 /// of 32 for a double copy; the rounding is accounted for in Stepper::rebuild_candidates). The
@@ -436,7 +470,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   if (!pair_tables_) pair_args.pair_code = nullptr;
   const PairPass pair_pass = pair_pass_for<Model>(isa_, pair_args.pair_code != nullptr);
   const WallPass wall_pass = wall_pass_for<Model>(isa_);
-  const std::size_t wall_pass_lanes = wall_pass_width(isa_);
   static_assert(WallBatch::kBeads == kBeadBlock, "a wall batch holds one block's contacts");
   WallLawArgs wall_args[2];
   for (int side = 0; side < 2; ++side)
@@ -500,37 +533,13 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     std::size_t next_contact[2] = {0, 0};
     if constexpr (kWalls)
       for (int side = 0; side < 2; ++side) {
-        WallBatch& gathered = batch[side];
-        const Real n_y = inward_normal_y(side);
-        std::size_t m = 0;
-        for (std::size_t k = begin; k < end; ++k) {
-          const PairBead& bead = beads[k];
-          const Real r = bead.radius;
-          const Real overlap = r - n_y * (bead.position[1] - wall_y[side]);
-          if (!(overlap > 0)) continue;
-          gathered.bead[m] = Index(k);
-          gathered.overlap[m] = overlap;
-          gathered.radius[m] = r;
-          gathered.v_x[m] = bead.velocity[0] - wall_velocity[side].x();
-          gathered.v_y[m] = bead.velocity[1] - wall_velocity[side].y();
-          gathered.v_z[m] = bead.velocity[2] - wall_velocity[side].z();
-          gathered.w_x[m] = bead.angular_velocity[0];
-          gathered.w_y[m] = bead.angular_velocity[1];
-          gathered.w_z[m] = bead.angular_velocity[2];
-          gathered.normal[m] = wall_coefficients_[k].normal;
-          gathered.damping[m] = wall_coefficients_[k].damping;
-          if constexpr (Model::has_friction) {
-            const Vec3& xi = s.wall_contacts.tangential_displacement[side][k];
-            gathered.xi_x[m] = xi.x();
-            gathered.xi_y[m] = xi.y();
-            gathered.xi_z[m] = xi.z();
-          }
-          ++m;
-        }
-        gathered.count = m;
-        if (m > 0) {
-          gathered.pad(wall_pass_lanes);
-          wall_pass(wall_args[side], gathered);
+        gather_wall_contacts<Model::has_friction>(
+            batch[side], beads, begin, end, inward_normal_y(side), wall_y[side],
+            wall_velocity[side], wall_coefficients_.data(),
+            s.wall_contacts.tangential_displacement[side].data());
+        if (batch[side].count > 0) {
+          batch[side].pad();
+          wall_pass(wall_args[side], batch[side]);
         }
       }
     for (std::size_t k = begin; k < end; ++k) {

@@ -16,6 +16,7 @@
 #include <cstdint>
 
 #include "core/types.hpp"
+#include "dem/state/contacts.hpp"
 
 namespace gs::dem {
 
@@ -28,7 +29,7 @@ struct WallLawArgs {
 
 struct WallBatch {
   /// A block's beads, and a lane group of padding.
-  static constexpr std::size_t kBeads = 128, kCapacity = kBeads + 8;
+  static constexpr std::size_t kBeads = 128, kCapacity = kBeads + CandidateLanes::kLanes;
   std::size_t count = 0;  ///< touching contacts; entries up to the next lane group are padding
   Index bead[kCapacity];  ///< the bead of each contact
   // In: per contact, as the law takes it. v: the bead's velocity less the wall's [m/s].
@@ -55,11 +56,12 @@ struct WallBatch {
   alignas(64) Real torque_z[kCapacity];
   std::uint8_t slipping[kCapacity];
 
-  /// Fills the entries from count to the next multiple of `width` with copies of entry 0 (count
+  /// Fills the entries from count to the next whole lane group of the widest pass
+  /// (CandidateLanes::kLanes, a multiple of every pass's width) with copies of entry 0 (count
   /// > 0), so that every lane of the last group computes a real contact, whose results are
   /// never read.
-  void pad(std::size_t width) {
-    for (std::size_t e = count; e % width != 0; ++e) {
+  void pad() {
+    for (std::size_t e = count; e % CandidateLanes::kLanes != 0; ++e) {
       bead[e] = bead[0];
       overlap[e] = overlap[0];
       radius[e] = radius[0];

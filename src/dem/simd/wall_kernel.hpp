@@ -12,7 +12,7 @@
 
 namespace gs::dem {
 
-/// A wall pass over b's contacts, padded to the pass's width (wall_pass_width).
+/// A wall pass over b's contacts, padded to a whole lane group (WallBatch::pad).
 using WallPass = void (*)(const WallLawArgs&, WallBatch&);
 
 template <class Model>
@@ -26,23 +26,6 @@ void wall_range_avx2(const WallLawArgs& a, WallBatch& b) {
   wall_lanes<Avx2Lanes, Model>(a, b);
 }
 #endif
-
-/// The lanes of the wall pass of `isa`: a batch is padded to a multiple of it.
-inline std::size_t wall_pass_width(PairKernelIsa isa) {
-  switch (isa) {
-    case PairKernelIsa::avx512:
-      return 8;
-    case PairKernelIsa::avx2:
-#ifdef __AVX2__
-      return Avx2Lanes::width;
-#else
-      [[fallthrough]];
-#endif
-    case PairKernelIsa::scalar:
-      break;
-  }
-  return ScalarLanes::width;
-}
 
 /// The wall pass of `isa` for Model (chosen once per force evaluation).
 template <class Model>

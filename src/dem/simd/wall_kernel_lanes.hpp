@@ -11,7 +11,7 @@
 
 namespace gs::dem {
 
-/// Contacts [0, b.count) of b, padded to a multiple of L::width (WallBatch::pad).
+/// Contacts [0, b.count) of b, padded to a whole lane group (WallBatch::pad).
 template <class L, class Model>
 [[gnu::always_inline]] inline void wall_lanes(const WallLawArgs& a, WallBatch& b) {
   using V = typename L::V;

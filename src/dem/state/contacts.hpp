@@ -115,10 +115,28 @@ struct CandidateLanes {
   /// they hold, since every pass writes each record it reads. A list's rebuild then does not
   /// stream all its arrays one more time (at 65,600 beads 28 MB, measured 2.4 ms a build).
   void resize_for_fill(std::size_t candidates) {
+    const std::size_t padded = size_inputs(candidates, candidates);
+    i_side.resize(padded);
+    j_side.resize(padded);
+  }
+
+  /// Room for `candidates` rounded up to whole lane groups, every array zero filled: the inert
+  /// padding candidate, and a zero start for the per-step results. j_slot is left to the caller.
+  void assign_zero(std::size_t candidates) {
+    const std::size_t padded = size_inputs(candidates, 0);
+    i_side.assign(padded, SideResult{});
+    j_side.assign(padded, SideResult{});
+  }
+
+ private:
+  /// Sizes every input and history array for `candidates` rounded up to whole lane groups, sets
+  /// entries from `inert_from` on to the inert candidate (zeros, open, code 0) and clears the
+  /// table; returns the padded size.
+  std::size_t size_inputs(std::size_t candidates, std::size_t inert_from) {
     const std::size_t padded = (candidates + kLanes - 1) / kLanes * kLanes;
     const auto fit = [&](auto& v, auto inert) {
       v.resize(padded);
-      std::fill(v.begin() + std::ptrdiff_t(candidates), v.end(), inert);
+      std::fill(v.begin() + std::ptrdiff_t(inert_from), v.end(), inert);
     };
     fit(i, Index(0));
     fit(j, Index(0));
@@ -130,24 +148,7 @@ struct CandidateLanes {
     for (auto* v : {&radius_sum, &normal, &damping, &rolling_lever, &xi_x, &xi_y, &xi_z})
       fit(*v, 0.0);
     fit(status, ContactStatus::open);
-    i_side.resize(padded);
-    j_side.resize(padded);
-  }
-
-  /// Room for `candidates` rounded up to whole lane groups, every array zero filled: the inert
-  /// padding candidate, and a zero start for the per-step results. j_slot is left to the caller.
-  void assign_zero(std::size_t candidates) {
-    const std::size_t padded = (candidates + kLanes - 1) / kLanes * kLanes;
-    for (auto* v : {&i, &j}) v->assign(padded, 0);
-    for (auto* v : {&image_x, &image_z}) v->assign(padded, 0);
-    pair_code.assign(padded, 0);
-    pair_table = PairTable{};
-    coded = false;
-    for (auto* v : {&radius_sum, &normal, &damping, &rolling_lever, &xi_x, &xi_y, &xi_z})
-      v->assign(padded, 0.0);
-    i_side.assign(padded, SideResult{});
-    j_side.assign(padded, SideResult{});
-    status.assign(padded, ContactStatus::open);
+    return padded;
   }
 };
 

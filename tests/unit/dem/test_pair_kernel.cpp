@@ -100,6 +100,11 @@ std::vector<PairBead> pack(const Scene& s) {
   return beads;
 }
 
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
 bool close(Real a, Real b, Real scale) {
   return std::abs(a - b) <= 1e-12 * scale;
 }
@@ -223,15 +228,12 @@ TYPED_TEST(PairKernel, CodedConstantsGiveTheBitsOfPerCandidateOnes) {
     per_candidate_args.pair_code = nullptr;
     pair_pass_for<Model>(isa, true)(coded_args, 0, coded.padded_size());
     pair_pass_for<Model>(isa, false)(per_candidate_args, 0, per_candidate.padded_size());
-    const auto same = [](const auto& a, const auto& b) {
-      return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0;
-    };
-    EXPECT_TRUE(same(coded.xi_x, per_candidate.xi_x));
-    EXPECT_TRUE(same(coded.xi_y, per_candidate.xi_y));
-    EXPECT_TRUE(same(coded.xi_z, per_candidate.xi_z));
-    EXPECT_TRUE(same(coded.status, per_candidate.status));
-    EXPECT_TRUE(same(coded.i_side, per_candidate.i_side));
-    EXPECT_TRUE(same(coded.j_side, per_candidate.j_side));
+    EXPECT_TRUE(same_bytes(coded.xi_x, per_candidate.xi_x));
+    EXPECT_TRUE(same_bytes(coded.xi_y, per_candidate.xi_y));
+    EXPECT_TRUE(same_bytes(coded.xi_z, per_candidate.xi_z));
+    EXPECT_TRUE(same_bytes(coded.status, per_candidate.status));
+    EXPECT_TRUE(same_bytes(coded.i_side, per_candidate.i_side));
+    EXPECT_TRUE(same_bytes(coded.j_side, per_candidate.j_side));
   }
 }
 
@@ -286,12 +288,9 @@ void expect_bits_of_avx2(PairPass wide_pass) {
   EXPECT_TRUE(wide_pass(pair_kernel_args(c, 1e-7, 0.0, beads.data(), wide), 0, wide.padded_size()));
   EXPECT_TRUE(pair_range_avx2<Model>(pair_kernel_args(c, 1e-7, 0.0, beads.data(), narrow), 0,
                                      narrow.padded_size()));
-  auto same = [](const std::vector<Real>& a, const std::vector<Real>& b) {
-    return std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0;
-  };
-  EXPECT_TRUE(same(wide.xi_x, narrow.xi_x));
-  EXPECT_TRUE(same(wide.xi_y, narrow.xi_y));
-  EXPECT_TRUE(same(wide.xi_z, narrow.xi_z));
+  EXPECT_TRUE(same_bytes(wide.xi_x, narrow.xi_x));
+  EXPECT_TRUE(same_bytes(wide.xi_y, narrow.xi_y));
+  EXPECT_TRUE(same_bytes(wide.xi_z, narrow.xi_z));
   EXPECT_EQ(wide.status, narrow.status);
   for (std::size_t t = 0; t < wide.padded_size(); ++t) {
     for (auto side : {&CandidateLanes::i_side, &CandidateLanes::j_side}) {

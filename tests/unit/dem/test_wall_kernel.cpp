@@ -86,7 +86,7 @@ TYPED_TEST(WallKernel, GivesTheBitsOfTheOneContactLaw) {
         if (!isa_available(isa)) continue;
         SCOPED_TRACE(isa_name(isa));
         auto batch = std::make_unique<WallBatch>(in);
-        batch->pad(wall_pass_width(isa));
+        batch->pad();
         wall_pass_for<Model>(isa)(args, *batch);
         slipping = 0;
         for (std::size_t e = 0; e < count; ++e) {
