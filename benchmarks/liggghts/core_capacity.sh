@@ -3,10 +3,12 @@
 # assumes two equal cores, and a shared VM's two vCPUs are not always equal. Each round runs the
 # 1-thread bench pinned to CPU 0, then pinned to CPU 1, then both at once (two independent
 # processes: the capacity of the two cores together, shared cache and memory included), then the
-# 2-thread bench. The last line is machine-readable:
-#   cpu0=A cpu1=B together=C two_threads=D efficiency=E
+# 2-thread bench, and last `grainsweep bench cores` times a cache line's round trip between the
+# two CPUs (what the 2-thread stepper pays each time a boundary bead's line changes core). The
+# last line is machine-readable:
+#   cpu0=A cpu1=B together=C two_threads=D efficiency=E round_trip_ns=F
 # (medians, particle-steps/s; E = D / C, the share of the two cores' joint capacity that the
-# 2-thread stepper gets).
+# 2-thread stepper gets; F in ns).
 #
 # Builds nothing. Env (defaults): GRAINSWEEP (build/src/cli/grainsweep), SCENE
 # (data/bench/packed_4100.json), STEPS (3000), WARMUP (200), ROUNDS (5).
@@ -31,9 +33,9 @@ bench() {
 
 
 echo "grainsweep 1-thread bench per CPU, both CPUs at once, and 2 threads ($steps steps)"
-printf '%-6s %12s %12s %12s %12s %12s %12s %10s\n' round cpu0 cpu1 "cpu0 (both)" "cpu1 (both)" \
-  together "2 threads" efficiency
-a=() b=() c=() d=() e=()
+printf '%-6s %12s %12s %12s %12s %12s %12s %10s %8s\n' round cpu0 cpu1 "cpu0 (both)" "cpu1 (both)" \
+  together "2 threads" efficiency "rt ns"
+a=() b=() c=() d=() e=() f=()
 for r in $(seq "$rounds"); do
   sleep 1
   x0=$(bench 1 0)
@@ -48,8 +50,11 @@ for r in $(seq "$rounds"); do
   z=$(bench 2)
   sum=$(awk -v p="$y0" -v q="$y1" 'BEGIN { printf "%.4e", p + q }')
   eff=$(awk -v z="$z" -v s="$sum" 'BEGIN { printf "%.3f", z / s }')
-  printf '%-6s %12s %12s %12s %12s %12s %12s %10s\n' "$r" "$x0" "$x1" "$y0" "$y1" "$sum" "$z" "$eff"
-  a+=("$x0") b+=("$x1") c+=("$sum") d+=("$z") e+=("$eff")
+  rt=$("$gs" bench cores --cpus 0,1 --round-trips 20000 --repeats 3 |
+    sed -n 's/^round_trip_ns=\([0-9.]*\).*/\1/p')
+  printf '%-6s %12s %12s %12s %12s %12s %12s %10s %8s\n' "$r" "$x0" "$x1" "$y0" "$y1" "$sum" "$z" \
+    "$eff" "$rt"
+  a+=("$x0") b+=("$x1") c+=("$sum") d+=("$z") e+=("$eff") f+=("$rt")
 done
 echo "cpu0=$(median "${a[@]}") cpu1=$(median "${b[@]}") together=$(median "${c[@]}")" \
-  "two_threads=$(median "${d[@]}") efficiency=$(median "${e[@]}")"
+  "two_threads=$(median "${d[@]}") efficiency=$(median "${e[@]}") round_trip_ns=$(median "${f[@]}")"

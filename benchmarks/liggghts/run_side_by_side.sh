@@ -8,8 +8,9 @@
 # Speed is particle-steps per second over the timed steps (after WARMUP untimed steps in both):
 # grainsweep prints particle_steps_per_s; for LIGGGHTS it is N*M/X from its last
 # "Loop time of X on P procs for N steps with M atoms" line. The last line of output is
-#   ratio_1core=R1 ratio_2core=R2 speedup_2threads=S
-# (medians over the rounds; ratios are grainsweep over LIGGGHTS, S is grainsweep 2 over 1 thread).
+#   ratio_1core=R1 ratio_2core=R2 speedup_2threads=S round_trip_ns=T1,T2,...
+# (medians over the rounds; ratios are grainsweep over LIGGGHTS, S is grainsweep 2 over 1 thread;
+# T per round, below).
 #
 # Builds nothing. Env (defaults):
 #   GRAINSWEEP  path to the grainsweep binary (build/src/cli/grainsweep)
@@ -18,6 +19,12 @@
 #   ROUNDS      rounds, at least 3 (3)         MPIRUN_FLAGS  extra mpirun flags ("")
 #   SETTLE_S    pause before each run [s] (1)
 #   SPREAD_LIMIT  largest max/min over the rounds of any series before a warning (1.15)
+#   RT_LIMIT    cache-line round trip between CPUs 0 and 1 above which a round is flagged [ns]
+#               (250)
+# Before each round's 2-core runs, `grainsweep bench cores` times a cache line's round trip
+# between CPUs 0 and 1 (column "rt ns"): the 2-thread stepper shares its boundary beads between
+# the cores every step, and on a virtual machine that latency changes when the host moves the
+# vCPUs, which no code on the guest controls.
 # A wider sample for the cost's growth with the bead count: grainsweep bench tile 4 -o
 # packed_65600.json writes the scene tiled 4 x 4 (65,600 beads); then SCENE=packed_65600.json.
 set -euo pipefail
@@ -74,6 +81,14 @@ run_lg() {
     "$work/lg_$1.out"
 }
 
+# Cache-line round trip between CPUs 0 and 1 [ns], "n/a" where the binary has no bench cores.
+round_trip() {
+  local rt
+  rt=$("$gs" bench cores --cpus 0,1 --round-trips 20000 --repeats 3 2> /dev/null |
+    sed -n 's/^round_trip_ns=\([0-9.]*\).*/\1/p')
+  echo "${rt:-n/a}"
+}
+
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f\n", a / b }'; }
 
 echo "grainsweep vs LIGGGHTS 3.8: $(basename "$scene"), $steps timed steps after $warmup warm-up steps"
@@ -84,15 +99,18 @@ awk -v l="$(cut -d' ' -f1 /proc/loadavg)" -v n="$(nproc)" 'BEGIN { if (l > 0.5 *
 echo "grainsweep: $gs"
 echo "LIGGGHTS: $(command -v liggghts), serial for 1 core, mpirun -np 2 for 2 cores"
 echo
-printf '%-6s %5s %16s %16s %8s\n' round cores grainsweep LIGGGHTS ratio
-gs1=() lg1=() gs2=() lg2=() r1=() r2=() s2=()
+printf '%-6s %5s %16s %16s %8s %8s\n' round cores grainsweep LIGGGHTS ratio "rt ns"
+gs1=() lg1=() gs2=() lg2=() r1=() r2=() s2=() rts=() far=()
+rt_limit=${RT_LIMIT:-250}
 for ((i = 1; i <= rounds; i++)); do
   a=$(run_gs 1 full) b=$(run_lg 1)
   gs1+=("$a") lg1+=("$b") r1+=("$(ratio "$a" "$b")")
   printf '%-6s %5s %16s %16s %8s\n' "$i" 1 "$a" "$b" "${r1[-1]}"
+  rt=$(round_trip)
   c=$(run_gs 2 full) d=$(run_lg 2)
-  gs2+=("$c") lg2+=("$d") r2+=("$(ratio "$c" "$d")") s2+=("$(ratio "$c" "$a")")
-  printf '%-6s %5s %16s %16s %8s\n' "$i" 2 "$c" "$d" "${r2[-1]}"
+  gs2+=("$c") lg2+=("$d") r2+=("$(ratio "$c" "$d")") s2+=("$(ratio "$c" "$a")") rts+=("$rt")
+  printf '%-6s %5s %16s %16s %8s %8s\n' "$i" 2 "$c" "$d" "${r2[-1]}" "$rt"
+  [[ $rt != n/a ]] && awk -v r="$rt" -v l="$rt_limit" 'BEGIN { exit !(r > l) }' && far+=("$i")
 done
 echo
 echo "medians over $rounds rounds (particle-steps/s):"
@@ -110,6 +128,8 @@ for series in "grainsweep 1 thread:gs1" "LIGGGHTS 1 process:lg1" "grainsweep 2 t
     printf 'WARNING: %s varies by a factor %s over the rounds (above SPREAD_LIMIT=%s): the machine was disturbed, rerun\n' "$name" "$sp" "$limit"
   unset -n values
 done
+[[ ${#far[@]} -gt 0 ]] &&
+  printf 'WARNING: rounds %s ran with a cache-line round trip between CPUs 0 and 1 above RT_LIMIT=%s ns (%s): their 2-core figures measure the host'"'"'s placement of the vCPUs as much as the code\n' "${far[*]}" "$rt_limit" "${rts[*]}"
 echo
 echo "grainsweep skipping variants, 1 thread, once each (particle-steps/s):"
 for v in no-rolling frictionless no-damping; do
@@ -119,4 +139,4 @@ echo
 echo "grainsweep's own report of its last full-model runs (1 and 2 threads):"
 sed 's/^/  /' "$work/gs_1_full.out" "$work/gs_2_full.out"
 echo "load at the end: $(uptime | sed 's/.*load/load/')"
-echo "ratio_1core=$(median "${r1[@]}") ratio_2core=$(median "${r2[@]}") speedup_2threads=$(median "${s2[@]}")"
+echo "ratio_1core=$(median "${r1[@]}") ratio_2core=$(median "${r2[@]}") speedup_2threads=$(median "${s2[@]}") round_trip_ns=$(IFS=,; echo "${rts[*]}")"

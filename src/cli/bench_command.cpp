@@ -1,6 +1,7 @@
 #include "cli/bench_command.hpp"
 
 #include "cli/accuracy_command.hpp"
+#include "cli/bench_cores.hpp"
 #include "cli/bench_kernel.hpp"
 #include "cli/pipeline_unavailable.hpp"
 #include "cli/subcommand.hpp"
@@ -248,6 +249,7 @@ void add_bench_command(CLI::App& app) {
   run->callback([r] { run_bench(*r); });
 
   add_bench_kernel_command(*bench);
+  add_bench_cores_command(*bench);
 
   struct TileOptions {
     std::string scene = "data/bench/packed_4100.json", out;

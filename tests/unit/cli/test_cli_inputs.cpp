@@ -213,5 +213,19 @@ TEST_F(CliInputs, ASceneStoppedByAnErrorLeavesNoFileUnderItsFinalName) {
   EXPECT_FALSE(fs::exists(out + "/particles.csv.partial"));
 }
 
+TEST_F(CliInputs, BenchCoresTimesACacheLineBetweenTwoCpus) {
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one CPU";
+  const Outcome o = run_cli({"bench", "cores", "--round-trips", "200", "--repeats", "1"}, dir_);
+  ASSERT_EQ(o.status, 0) << o.output;
+  const std::size_t at = o.output.find("round_trip_ns=");
+  ASSERT_NE(at, std::string::npos) << o.output;
+  // A line crosses between two cores in tens to hundreds of ns; far more means a CPU was shared.
+  const double ns = std::stod(o.output.substr(at + 14));
+  EXPECT_GT(ns, 5.0) << o.output;
+  EXPECT_LT(ns, 1e7) << o.output;
+  expect_refused({"bench", "cores", "--cpus", "0"}, {"--cpus", "at least two CPUs"});
+  expect_refused({"bench", "cores", "--cpus", "0,1000"}, {"--cpus", "CPU 1000", "expected one of"});
+}
+
 }  // namespace
 }  // namespace gs::cli
