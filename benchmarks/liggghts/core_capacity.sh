@@ -50,8 +50,7 @@ for r in $(seq "$rounds"); do
   z=$(bench 2)
   sum=$(awk -v p="$y0" -v q="$y1" 'BEGIN { printf "%.4e", p + q }')
   eff=$(awk -v z="$z" -v s="$sum" 'BEGIN { printf "%.3f", z / s }')
-  rt=$("$gs" bench cores --cpus 0,1 --round-trips 20000 --repeats 3 |
-    sed -n 's/^round_trip_ns=\([0-9.]*\).*/\1/p')
+  rt=$(round_trip 0 1)
   printf '%-6s %12s %12s %12s %12s %12s %12s %10s %8s\n' "$r" "$x0" "$x1" "$y0" "$y1" "$sum" "$z" \
     "$eff" "$rt"
   a+=("$x0") b+=("$x1") c+=("$sum") d+=("$z") e+=("$eff") f+=("$rt")

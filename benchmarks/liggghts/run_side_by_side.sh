@@ -31,63 +31,15 @@ set -euo pipefail
 
 source "$(dirname "$0")/common.sh"
 rounds=${ROUNDS:-3}
-input=$repo/benchmarks/liggghts/in.packed_bench
-read -r -a mpirun_flags <<< "${MPIRUN_FLAGS:-}"
 
-die() {
-  echo "run_side_by_side.sh: $*" >&2
-  exit 1
-}
 [[ -x $gs ]] || die "grainsweep not found at $gs (build the grainsweep target, or set GRAINSWEEP)"
 [[ -f $scene ]] || die "scene $scene not found (grainsweep bench prepare writes it)"
-install_hint="GRAINSWEEP_WITH_LIGGGHTS=1 scripts/install-deps.sh installs LIGGGHTS and Open MPI"
-command -v liggghts > /dev/null || die "liggghts not found on PATH; $install_hint"
-command -v mpirun > /dev/null || die "mpirun not found on PATH; $install_hint"
+need_liggghts
 [[ $rounds -ge 3 ]] || die "ROUNDS=$rounds: at least 3 rounds are needed for a median"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$gs" bench export-lammps --scene "$scene" --out "$work/packed.data" > /dev/null
-ly=$(awk '$3 == "ylo" { print $2 }' "$work/packed.data")
-[[ -n $ly ]] || die "could not read l_y from the exported data file"
-
-# --allow-run-as-root only where needed: Open MPI refuses root without it.
-root_flag=()
-[[ $(id -u) -eq 0 ]] && root_flag=(--allow-run-as-root)
-
-# A short pause before each run lets the previous one's processes (mpirun's daemons) finish.
-settle() { sleep "${SETTLE_S:-1}"; }
-
-# grainsweep speed [particle-steps/s]; $1 = threads, $2 = variant.
-run_gs() {
-  local out
-  settle
-  out=$("$gs" bench run --scene "$scene" --steps "$steps" --warmup "$warmup" --threads "$1" \
-    --variant "$2") || die "grainsweep bench run failed (threads $1, variant $2)"
-  printf '%s\n' "$out" > "$work/gs_$1_$2.out"  # the last run's details, printed at the end
-  sed -n 's/^particle_steps_per_s=//p' <<< "$out" | tail -1
-}
-
-# LIGGGHTS speed [particle-steps/s]; $1 = MPI processes (1: serial, no mpirun).
-run_lg() {
-  local cmd=(liggghts -in "$input" -var data packed.data -var steps "$steps" -var warmup "$warmup"
-    -var ly "$ly" -log none)
-  [[ $1 -gt 1 ]] && cmd=(mpirun "${root_flag[@]}" "${mpirun_flags[@]}" -np "$1" "${cmd[@]}")
-  settle
-  (cd "$work" && "${cmd[@]}" > "lg_$1.out" 2>&1) ||
-    die "LIGGGHTS failed ($1 processes); its output: $(tail -5 "$work/lg_$1.out")"
-  # Loop time of X on P procs for N steps with M atoms
-  awk '/^Loop time of/ { x = $4; n = $9; m = $12 } END { if (x > 0) printf "%.4e\n", n * m / x }' \
-    "$work/lg_$1.out"
-}
-
-# Cache-line round trip between CPUs 0 and 1 [ns], "n/a" where the binary has no bench cores.
-round_trip() {
-  local rt
-  rt=$("$gs" bench cores --cpus 0,1 --round-trips 20000 --repeats 3 2> /dev/null |
-    sed -n 's/^round_trip_ns=\([0-9.]*\).*/\1/p')
-  echo "${rt:-n/a}"
-}
+prepare_liggghts
 
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f\n", a / b }'; }
 
