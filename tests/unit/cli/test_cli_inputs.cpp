@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -215,7 +216,9 @@ TEST_F(CliInputs, ASceneStoppedByAnErrorLeavesNoFileUnderItsFinalName) {
 
 TEST_F(CliInputs, BenchCoresTimesACacheLineBetweenTwoCpus) {
   if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one CPU";
-  const Outcome o = run_cli({"bench", "cores", "--round-trips", "200", "--repeats", "1"}, dir_);
+  const Outcome o = run_cli({"bench", "cores", "--round-trips", "200", "--repeats", "1",
+                             "--handover", "4096", "--handovers", "20"},
+                            dir_);
   ASSERT_EQ(o.status, 0) << o.output;
   const std::size_t at = o.output.find("round_trip_ns=");
   ASSERT_NE(at, std::string::npos) << o.output;
@@ -223,6 +226,11 @@ TEST_F(CliInputs, BenchCoresTimesACacheLineBetweenTwoCpus) {
   const double ns = std::stod(o.output.substr(at + 14));
   EXPECT_GT(ns, 5.0) << o.output;
   EXPECT_LT(ns, 1e7) << o.output;
+  for (const char* key : {"handover_read_us=", "handover_write_us=", "handover_stream_write_us="}) {
+    const std::size_t k = o.output.find(key);
+    ASSERT_NE(k, std::string::npos) << key << " is not in:\n" << o.output;
+    EXPECT_GT(std::stod(o.output.substr(k + std::strlen(key))), 0.0) << o.output;
+  }
   expect_refused({"bench", "cores", "--cpus", "0"}, {"--cpus", "at least two CPUs"});
   expect_refused({"bench", "cores", "--cpus", "0,1000"}, {"--cpus", "CPU 1000", "expected one of"});
 }
