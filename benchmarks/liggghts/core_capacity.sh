@@ -16,9 +16,9 @@ set -euo pipefail
 
 source "$(dirname "$0")/common.sh"
 rounds=${ROUNDS:-5}
-[[ -x $gs ]] || { echo "core_capacity.sh: grainsweep not found at $gs" >&2; exit 1; }
-command -v taskset > /dev/null || { echo "core_capacity.sh: taskset (util-linux) not found" >&2; exit 1; }
-[[ $(nproc) -ge 2 ]] || { echo "core_capacity.sh: needs 2 CPUs" >&2; exit 1; }
+[[ -x $gs ]] || die "grainsweep not found at $gs"
+command -v taskset > /dev/null || die "taskset (util-linux) not found"
+[[ $(nproc) -ge 2 ]] || die "needs 2 CPUs"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
