@@ -111,6 +111,7 @@ struct RunOptions {
   bool cell_order = true;
   bool result_rings = true;
   bool pair_tables = true;
+  bool halo = true;
 };
 
 void apply_variant(dem::Material& m, const std::string& variant) {
@@ -128,6 +129,7 @@ int run_bench(const RunOptions& o) {
   if (!o.simd.empty()) stepper.set_pair_kernel_isa(dem::parse_pair_kernel_isa(o.simd, "--simd"));
   stepper.set_result_rings(o.result_rings);
   stepper.set_pair_tables(o.pair_tables);
+  stepper.set_halo(o.halo);
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
@@ -174,6 +176,17 @@ int run_bench(const RunOptions& o) {
     i_rings += (i_rings.empty() ? "" : " / ") + std::to_string(ring);
   std::printf("  result rings per run: j sides %zu, i sides %s records (of %zu candidates)\n",
               j_layout.ring_size, i_rings.c_str(), stepper.candidates().size());
+  std::printf("  result lay-outs %lld, halo plans %lld, %.1f %% of the wall time\n",
+              static_cast<long long>(t.layouts), static_cast<long long>(t.halo_plans),
+              100 * t.layout / seconds);
+  if (o.threads > 1) {
+    const dem::HaloPlan& h = stepper.halo_plan();
+    if (o.halo)
+      std::printf("  halo: %zu candidates evaluated twice, %zu ghost beads (of the last plan)\n",
+                  h.evaluated_twice, h.ghosts);
+    else
+      std::printf("  halo: off (as asked): the runs read each other's records\n");
+  }
   std::printf("  contact constants: %s\n", !o.pair_tables ? "per candidate (as asked)"
                                            : stepper.candidates().lanes.coded
                                                ? "from the table of pair kinds"
@@ -246,6 +259,10 @@ void add_bench_command(CLI::App& app) {
   run->add_flag("!--constants-per-candidate", r->pair_tables,
                 "Read the contact constants per candidate instead of from the table of the "
                 "pair kinds (same bits; for comparing the two)");
+  run->add_flag("!--no-halo", r->halo,
+                "With several threads, let the runs read each other's beads and records during "
+                "the pass instead of exchanging ghost records and evaluating the candidates "
+                "across runs twice (same bits; for comparing the two)");
   run->callback([r] { run_bench(*r); });
 
   add_bench_kernel_command(*bench);

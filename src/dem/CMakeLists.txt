@@ -3,6 +3,7 @@ add_library(grainsweep_dem STATIC
   build/random_packing.cpp
   build/tile.cpp
   contact/contact_model.cpp
+  halo_plan.cpp
   i_side_layout.cpp
   j_side_layout.cpp
   neighbor/cell_grid.cpp

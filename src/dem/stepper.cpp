@@ -3,6 +3,7 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/tick_count.h>
 
+#include <immintrin.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -105,22 +106,41 @@ struct DisplacementMax {
 /// bead. Two beads closing by less than that range per step cannot cross it between two force
 /// evaluations, so a contact is either felt or stops the run on its overlap; a longer step could
 /// carry a bead through another unseen.
-Real step_length_limit(const std::vector<PairBead>& beads, Real overlap_limit) {
+Real step_length_limit(const PairBead* beads, std::size_t n, Real overlap_limit) {
   Real r_min = HUGE_VAL;
-  for (const PairBead& b : beads) r_min = std::min(r_min, b.radius);
+  for (std::size_t k = 0; k < n; ++k) r_min = std::min(r_min, beads[k].radius);
   return 0.5 * overlap_limit * r_min;
 }
 
 /// Called only when the displacement bound says a step may have exceeded `limit`: the drift
 /// moved each bead by dt |v| (its record holds the half-step velocity it drifted with), so this
 /// is exact. Returns the first bead beyond the limit, or none.
-[[gnu::cold]] std::optional<std::size_t> bead_stepping_beyond(const std::vector<PairBead>& beads,
+[[gnu::cold]] std::optional<std::size_t> bead_stepping_beyond(const PairBead* beads, std::size_t n,
                                                               Real dt, Real limit) {
-  for (std::size_t k = 0; k < beads.size(); ++k) {
+  for (std::size_t k = 0; k < n; ++k) {
     const Real* v = beads[k].velocity;
     if (!(dt * std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) <= limit)) return k;
   }
   return std::nullopt;
+}
+
+/// Copies the beads a run exports to its ghost records with streaming stores: the lines go out
+/// of this core's cache without first taking them from the core that read them last pass.
+void export_ghosts(PairBead* beads, std::size_t n, const RunHalo& h) {
+  PairBead* ghost = beads + n + h.ghost_first;
+  for (std::size_t q = 0; q < h.exported.size(); ++q) {
+    const PairBead& from = beads[std::size_t(h.exported[q])];
+#ifdef __AVX__
+    _mm256_stream_pd(ghost[q].position, _mm256_load_pd(from.position));
+    _mm256_stream_pd(ghost[q].velocity, _mm256_load_pd(from.velocity));
+    _mm256_stream_pd(ghost[q].angular_velocity, _mm256_load_pd(from.angular_velocity));
+#else
+    ghost[q] = from;
+#endif
+  }
+#ifdef __AVX__
+  _mm_sfence();  // streaming stores are not ordered by the release that follows
+#endif
 }
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -149,6 +169,7 @@ Stepper::Stepper(DemState& state, int threads)
       threads_(std::clamp(threads, 1, max_worker_threads())),
       isa_(default_pair_kernel_isa()),
       arena_(threads_),
+      ghost_exports_(std::make_unique<GhostExport[]>(std::size_t(threads_))),
       reads_done_(std::make_unique<std::atomic<bool>[]>(std::size_t(threads_))) {
   if (threads != threads_)
     throw InputError(msg("threads = ", threads, ": expected 1 to ", max_worker_threads(),
@@ -270,7 +291,7 @@ void Stepper::rebuild_candidates() {
 bool Stepper::moved_beyond_list(Real distance) const {
   const std::vector<Vec3>& at_build = state_.position_at_build;
   const Real limit_sq = distance * distance;
-  for (std::size_t k = 0; k < pair_beads_.size(); ++k)
+  for (std::size_t k = 0; k < at_build.size(); ++k)
     if ((Vec3(pair_beads_[k].position) - at_build[k]).squaredNorm() > limit_sq) return true;
   return false;
 }
@@ -340,7 +361,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
   // Before a drift every bead is within half_margin of its position at the thin list's build
   // (else the list is rebuilt), so `moved` below exceeds step_check whenever a bead's step
   // exceeds step_limit.
-  const Real step_limit = step_length_limit(pair_beads_, s.settings.overlap_limit);
+  const Real step_limit = step_length_limit(pair_beads_.data(), n, s.settings.overlap_limit);
   const Real step_check = step_limit - half_margin;
   std::int64_t done = 0;
   // The first half of step n+1 (kick and drift) only reads bead k's own force, so the bead pass
@@ -375,7 +396,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
                        candidate_rounding_;
     // Checked before a list build, which would have to place such a bead in its grid.
     if (moved > step_check)
-      if (const auto k = bead_stepping_beyond(pair_beads_, dt, step_limit)) {
+      if (const auto k = bead_stepping_beyond(pair_beads_.data(), n, dt, step_limit)) {
         store_pair_history();
         store_bead_state();
         raise_step_length_error(*k, step_limit);
@@ -440,24 +461,45 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // when the candidates or the runs change.
   const std::size_t blocks = block_count(n);
   const std::vector<std::size_t> split = force_schedule_.next_split(blocks, threads_);
+  const auto layout_start = std::chrono::steady_clock::now();
   if (!layout_current_ || split != j_layout_.split) {
+    ++timers_.layouts;
     lay_out_j_side(j_layout_, cand, first_reader_, n, kBeadBlock, split, result_rings_);
     lay_out_i_side(i_layout_, cand, block_groups_, first_reader_, j_layout_, n, kBeadBlock,
                    result_rings_);
     cand.lanes.j_side.resize(j_layout_.records);
     cand.lanes.i_side.resize(i_layout_.records);
     layout_current_ = true;
+    halo_current_ = false;
   }
   // Only a run's last evaluation is recorded, and only on request (an output step). Its result
-  // records stay at their slots for contact_report.
+  // records stay at their slots for contact_report, so it runs without the halo.
   const bool record = record_contacts_ && !drift_next;
+  const bool halo = halo_on_ && !record && split.size() > 2;
+  if (halo && !halo_current_) {
+    plan_halo(halo_, cand, block_groups_, j_layout_, n, kBeadBlock);
+    pair_beads_.resize(n + halo_.ghosts);
+    cand.lanes.j_side.resize(std::max(j_layout_.records, halo_.records));
+    halo_current_ = true;
+    ++timers_.halo_plans;
+  }
+  if (timing_) timers_.layout += seconds_since(layout_start);
+  // A pass without the halo leaves the halo's copies of the histories behind.
+  if (!halo) halo_current_ = false;
+  const std::uint64_t pass = ++pass_count_;
   PairKernelArgs pair_args =
       pair_kernel_args(c, history_dt, overlap_limit, pair_beads_.data(), cand.lanes);
   if (!record) pair_args.j_slot = j_layout_.record.data();
-  // Where the bead updates of block q read their records: slot e at base[e & mask].
+  if (halo) {
+    pair_args.i = halo_.kernel_i.data();
+    pair_args.j = halo_.kernel_j.data();
+    pair_args.j_slot = halo_.kernel_j_record.data();
+  }
+  // Where the bead updates of block q read their records: slot e at base[(e - first) & mask].
   struct Records {
     SideResult* base;
     Index mask;
+    Index first = 0;
   };
   const auto j_records = [&](int run, std::size_t q) {
     if (record) return Records{cand.lanes.j_side.data(), Index(-1)};
@@ -466,6 +508,13 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   const auto i_records = [&](std::size_t writer) {
     if (record) return Records{cand.lanes.i_side.data(), Index(-1)};
     return Records{cand.lanes.i_side.data() + i_layout_.base[writer], i_layout_.mask[writer]};
+  };
+  // With the halo, the i sides of a run's beads from another run's lane group are the halo's.
+  const auto i_lower_records = [&](std::size_t b) {
+    const std::size_t writer = i_layout_.lower_writer[b];
+    if (!halo || j_layout_.run_of[writer] == j_layout_.run_of[b]) return i_records(writer);
+    RunHalo& h = halo_.runs[std::size_t(j_layout_.run_of[b])];
+    return Records{h.lanes.i_side.data() + h.straddle_entry, Index(-1), h.straddle_slot};
   };
   if (!pair_tables_) pair_args.pair_code = nullptr;
   const PairPass pair_pass = pair_pass_for<Model>(isa_, pair_args.pair_code != nullptr);
@@ -517,7 +566,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     DisplacementMax max;
     // The block's i-side records below its own lane groups are where the kernel below put them.
     const Index own_groups = Index(block_groups_[b]);
-    const Records i_lower = i_records(i_layout_.lower_writer[b]), i_own = i_records(b);
+    const Records i_lower = i_lower_records(b), i_own = i_records(b);
     const SideResult* j_side = j_records.base;
     const Index j_mask = j_records.mask;
     const Index* const first_of = cand.first_of.data();
@@ -550,7 +599,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       for (Index e = first_of[k]; e < first_of[k + 1]; ++e) {
         Row a, c;
         const Records& i_side = e < own_groups ? i_lower : i_own;
-        load_side(i_side.base[e & i_side.mask], a, c);
+        load_side(i_side.base[(e - i_side.first) & i_side.mask], a, c);
         lo += a;
         hi += c;
       }
@@ -675,7 +724,46 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
         // in this run (blocks already drifted stay so).
         if (fault_.load(std::memory_order_relaxed)) drift = false;
       };
-      if (run == 0 && last < blocks) {
+      if (halo) {
+        // Every run's ghosts hold the beads as they are at the pass start, before any run
+        // updates them; then this run evaluates again the candidates of other runs with a bead
+        // of its own, and goes up, updating each block right after its kernel: no other run
+        // reads its beads or their records during the pass.
+        const std::size_t self = std::size_t(run);
+        const RunHalo& own = halo_.runs[self];
+        const auto ensure_exported = [&](std::size_t r) {
+          GhostExport& e = ghost_exports_[r];
+          std::uint64_t seen = e.claimed.load(std::memory_order_relaxed);
+          if (seen != pass && e.claimed.compare_exchange_strong(seen, pass)) {
+            export_ghosts(pair_beads_.data(), n, halo_.runs[r]);
+            e.done.store(pass, std::memory_order_release);
+            return;
+          }
+          while (e.done.load(std::memory_order_acquire) != pass) _mm_pause();
+        };
+        ensure_exported(self);
+        bool ghosts_ready = false;
+        const auto ensure_ghosts = [&] {
+          for (const int r : own.reads_from) ensure_exported(std::size_t(r));
+          ghosts_ready = true;
+        };
+        if (own.lanes.padded_size() > 0) {
+          ensure_ghosts();
+          PairKernelArgs args = pair_kernel_args(c, history_dt, overlap_limit, pair_beads_.data(),
+                                                 halo_.runs[self].lanes);
+          args.j_side = cand.lanes.j_side.data();
+          if (!pair_tables_) args.pair_code = nullptr;
+          if (pair_pass(args, 0, own.lanes.padded_size()))
+            fault_.store(true, std::memory_order_relaxed);
+          if (fault_.load(std::memory_order_relaxed)) drift = false;
+        }
+        for (std::size_t b = first; b < last; ++b) {
+          if (!ghosts_ready && b >= own.first_ghost_reader) ensure_ghosts();
+          pair_step(b);
+          update_block(b, drift, j_records(run, b));
+        }
+        deferred_[self] = Deferred{};
+      } else if (run == 0 && last < blocks) {
         // The first of several runs goes down from its top block, so that its kernels that read
         // the next run's beads come first and that run need not wait for them (below). A
         // block's beads are updated as soon as every kernel that reads them is done.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/block_schedule.hpp"
+#include "dem/halo_plan.hpp"
 #include "dem/i_side_layout.hpp"
 #include "dem/integrate/row.hpp"
 #include "dem/j_side_layout.hpp"
@@ -29,6 +30,10 @@ struct StepperTimers {
   /// contain it (their ratio is the pair kernel's share of that pass) [s].
   double pair_kernel_thread = 0, force_runs_thread = 0;
   std::int64_t candidate_rebuilds = 0;
+  /// Lay-outs of the result records and halo plans (after a thin-list build or a change of the
+  /// runs), and their wall time [s].
+  std::int64_t layouts = 0, halo_plans = 0;
+  double layout = 0;
 };
 
 class Stepper {
@@ -78,6 +83,15 @@ class Stepper {
   /// kinds of pair (CandidateLanes::coded, where it has few; on by default). Results do not
   /// depend on it; off, for benchmarks, it reads them per candidate.
   void set_pair_tables(bool on) { pair_tables_ = on; }
+  /// Whether a force pass of several thread runs exchanges ghost records and evaluates the
+  /// candidates across runs twice (halo_plan.hpp; on by default). Results do not depend on it;
+  /// off, for benchmarks, the runs read and write each other's records during the pass.
+  void set_halo(bool on) {
+    halo_on_ = on;
+    halo_current_ = false;
+  }
+  /// The halo of the last multi-run force pass (for tests and benchmarks).
+  const HaloPlan& halo_plan() const { return halo_; }
   /// The layouts of the last force pass (for tests and benchmarks).
   const JSideLayout& j_side_layout() const { return j_layout_; }
   const ISideLayout& i_side_layout() const { return i_layout_; }
@@ -123,6 +137,18 @@ class Stepper {
   JSideLayout j_layout_;
   ISideLayout i_layout_;
   bool layout_current_ = false, result_rings_ = true, pair_tables_ = true;
+  /// The halo of the force pass's runs (halo_current_: planned for the layout as it is, with the
+  /// thin list's histories of the last pass).
+  HaloPlan halo_;
+  bool halo_on_ = true, halo_current_ = false;
+  /// Per thread run, whether its ghost records hold this pass's beads: the pass whose export a
+  /// thread took on (claimed) and the one whose export is complete (done). Any run may export
+  /// another's beads if that run has not begun, so no run ever waits on one that is not running.
+  struct alignas(128) GhostExport {
+    std::atomic<std::uint64_t> claimed{0}, done{0};
+  };
+  std::unique_ptr<GhostExport[]> ghost_exports_;
+  std::uint64_t pass_count_ = 0;
   /// Per thread run: its pair kernels that read the next runs' beads are done (this step).
   std::unique_ptr<std::atomic<bool>[]> reads_done_;
   struct RunTimes {

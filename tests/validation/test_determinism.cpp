@@ -140,6 +140,20 @@ TEST(Determinism, ResultRingsGiveTheBytesOfSlots) {
                               });
 }
 
+// The halo (ghost records, the candidates across runs evaluated twice) changes speed only; at 3
+// threads on 2 cores it also runs a pass whose runs take turns on one thread, and which must
+// not wait on each other.
+TEST(Determinism, HaloGivesTheBytesOfRunsReadingEachOther) {
+  expect_bytes_of_the_default([](dem::Stepper& shared) { shared.set_halo(false); },
+                              [](const dem::Stepper& as_built, const dem::Stepper& shared) {
+                                EXPECT_EQ(shared.halo_plan().evaluated_twice, 0u);
+                                if (as_built.threads() > 1) {
+                                  EXPECT_GT(as_built.halo_plan().evaluated_twice, 0u);
+                                  EXPECT_GT(as_built.halo_plan().ghosts, 0u);
+                                }
+                              });
+}
+
 // The table of pair kinds changes speed only: the stepper that reads the constants through it
 // and one that reads them per candidate give the same bytes.
 TEST(Determinism, PairTablesGiveTheBytesOfPerCandidateConstants) {
