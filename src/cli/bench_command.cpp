@@ -111,7 +111,7 @@ struct RunOptions {
   bool cell_order = true;
   bool result_rings = true;
   bool pair_tables = true;
-  bool halo = true;
+  std::string halo = "measured";
 };
 
 void apply_variant(dem::Material& m, const std::string& variant) {
@@ -129,10 +129,14 @@ int run_bench(const RunOptions& o) {
   if (!o.simd.empty()) stepper.set_pair_kernel_isa(dem::parse_pair_kernel_isa(o.simd, "--simd"));
   stepper.set_result_rings(o.result_rings);
   stepper.set_pair_tables(o.pair_tables);
-  stepper.set_halo(o.halo);
+  stepper.set_halo_mode(o.halo == "always"  ? dem::HaloMode::always
+                        : o.halo == "never" ? dem::HaloMode::never
+                                            : dem::HaloMode::measured);
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
+  const std::int64_t halo_passes0 = stepper.timers().halo_passes,
+                     multi_run_passes0 = stepper.timers().multi_run_passes;
   stepper.set_timing(true);
   const auto t0 = std::chrono::steady_clock::now();
   stepper.run(o.steps);
@@ -181,11 +185,14 @@ int run_bench(const RunOptions& o) {
               100 * t.layout / seconds);
   if (o.threads > 1) {
     const dem::HaloPlan& h = stepper.halo_plan();
-    if (o.halo)
-      std::printf("  halo: %zu candidates evaluated twice, %zu ghost beads (of the last plan)\n",
-                  h.evaluated_twice, h.ghosts);
-    else
-      std::printf("  halo: off (as asked): the runs read each other's records\n");
+    std::printf(
+        "  halo (%s): in %lld of %lld multi-run passes; %zu candidates evaluated twice, %zu "
+        "ghost beads (of the last plan); of the thread runs' time, %.1f %% in the halo, %.1f %% "
+        "exporting or waiting for ghosts\n",
+        o.halo.c_str(), static_cast<long long>(t.halo_passes - halo_passes0),
+        static_cast<long long>(t.multi_run_passes - multi_run_passes0), h.evaluated_twice, h.ghosts,
+        t.force_runs_thread > 0 ? 100 * t.halo_thread / t.force_runs_thread : 0.0,
+        t.force_runs_thread > 0 ? 100 * t.ghost_thread / t.force_runs_thread : 0.0);
   }
   std::printf("  contact constants: %s\n", !o.pair_tables ? "per candidate (as asked)"
                                            : stepper.candidates().lanes.coded
@@ -259,10 +266,13 @@ void add_bench_command(CLI::App& app) {
   run->add_flag("!--constants-per-candidate", r->pair_tables,
                 "Read the contact constants per candidate instead of from the table of the "
                 "pair kinds (same bits; for comparing the two)");
-  run->add_flag("!--no-halo", r->halo,
-                "With several threads, let the runs read each other's beads and records during "
-                "the pass instead of exchanging ghost records and evaluating the candidates "
-                "across runs twice (same bits; for comparing the two)");
+  run->add_option("--halo", r->halo,
+                  "With several threads: measured (the default: whichever the stepper measures "
+                  "faster), always (ghost records and the candidates across runs evaluated "
+                  "twice) or never (the runs read each other's records during the pass); the "
+                  "same bits")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"measured", "always", "never"}));
   run->callback([r] { run_bench(*r); });
 
   add_bench_kernel_command(*bench);

@@ -475,7 +475,9 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // Only a run's last evaluation is recorded, and only on request (an output step). Its result
   // records stay at their slots for contact_report, so it runs without the halo.
   const bool record = record_contacts_ && !drift_next;
-  const bool halo = halo_on_ && !record && split.size() > 2;
+  const bool multi_run = !record && split.size() > 2;
+  const bool halo = multi_run && (halo_mode_ == HaloMode::always ||
+                                  (halo_mode_ == HaloMode::measured && halo_choice_.next()));
   if (halo && !halo_current_) {
     plan_halo(halo_, cand, block_groups_, j_layout_, n, kBeadBlock);
     pair_beads_.resize(n + halo_.ghosts);
@@ -741,10 +743,18 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
           }
           while (e.done.load(std::memory_order_acquire) != pass) _mm_pause();
         };
-        ensure_exported(self);
+        const auto timed = [&](double& sink, auto&& work) {
+          if (!timing_) return work();
+          const auto start = std::chrono::steady_clock::now();
+          work();
+          sink += seconds_since(start);
+        };
+        timed(times.ghosts, [&] { ensure_exported(self); });
         bool ghosts_ready = false;
         const auto ensure_ghosts = [&] {
-          for (const int r : own.reads_from) ensure_exported(std::size_t(r));
+          timed(times.ghosts, [&] {
+            for (const int r : own.reads_from) ensure_exported(std::size_t(r));
+          });
           ghosts_ready = true;
         };
         if (own.lanes.padded_size() > 0) {
@@ -753,8 +763,10 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
                                                  halo_.runs[self].lanes);
           args.j_side = cand.lanes.j_side.data();
           if (!pair_tables_) args.pair_code = nullptr;
-          if (pair_pass(args, 0, own.lanes.padded_size()))
-            fault_.store(true, std::memory_order_relaxed);
+          timed(times.halo, [&] {
+            if (pair_pass(args, 0, own.lanes.padded_size()))
+              fault_.store(true, std::memory_order_relaxed);
+          });
           if (fault_.load(std::memory_order_relaxed)) drift = false;
         }
         for (std::size_t b = first; b < last; ++b) {
@@ -816,10 +828,18 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
         const auto [run, b] = waiting[q];
         update_block(b, drift, j_records(run, b));
       });
+    if (multi_run) {
+      ++timers_.multi_run_passes;
+      if (halo) ++timers_.halo_passes;
+      // From before the lay-out and the halo's plan, which the halo makes more costly.
+      if (halo_mode_ == HaloMode::measured) halo_choice_.record(seconds_since(layout_start));
+    }
   }
   if (timing_)
     for (const RunTimes& r : run_times_) {
       timers_.pair_kernel_thread += r.pair;
+      timers_.halo_thread += r.halo;
+      timers_.ghost_thread += r.ghosts;
       timers_.force_runs_thread += r.total;
     }
   for (int side = 0; side < 2; ++side) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/block_schedule.hpp"
+#include "dem/halo_choice.hpp"
 #include "dem/halo_plan.hpp"
 #include "dem/i_side_layout.hpp"
 #include "dem/integrate/row.hpp"
@@ -29,6 +30,11 @@ struct StepperTimers {
   /// Summed over the threads: time in the pair kernel, and in the runs of the force pass that
   /// contain it (their ratio is the pair kernel's share of that pass) [s].
   double pair_kernel_thread = 0, force_runs_thread = 0;
+  /// Summed over the threads: time in the halo's evaluations, and in exporting ghosts or waiting
+  /// for another run's (halo_plan.hpp) [s].
+  double halo_thread = 0, ghost_thread = 0;
+  /// Force passes of several thread runs, and those of them with the halo.
+  std::int64_t multi_run_passes = 0, halo_passes = 0;
   std::int64_t candidate_rebuilds = 0;
   /// Lay-outs of the result records and halo plans (after a thin-list build or a change of the
   /// runs), and their wall time [s].
@@ -84,12 +90,10 @@ class Stepper {
   /// depend on it; off, for benchmarks, it reads them per candidate.
   void set_pair_tables(bool on) { pair_tables_ = on; }
   /// Whether a force pass of several thread runs exchanges ghost records and evaluates the
-  /// candidates across runs twice (halo_plan.hpp; on by default). Results do not depend on it;
-  /// off, for benchmarks, the runs read and write each other's records during the pass.
-  void set_halo(bool on) {
-    halo_on_ = on;
-    halo_current_ = false;
-  }
+  /// candidates across runs twice (halo_plan.hpp): by default where measured faster
+  /// (halo_choice.hpp). Results do not depend on it.
+  void set_halo_mode(HaloMode mode) { halo_mode_ = mode; }
+  HaloMode halo_mode() const { return halo_mode_; }
   /// The halo of the last multi-run force pass (for tests and benchmarks).
   const HaloPlan& halo_plan() const { return halo_; }
   /// The layouts of the last force pass (for tests and benchmarks).
@@ -140,7 +144,9 @@ class Stepper {
   /// The halo of the force pass's runs (halo_current_: planned for the layout as it is, with the
   /// thin list's histories of the last pass).
   HaloPlan halo_;
-  bool halo_on_ = true, halo_current_ = false;
+  bool halo_current_ = false;
+  HaloMode halo_mode_ = HaloMode::measured;
+  HaloChoice halo_choice_;
   /// Per thread run, whether its ghost records hold this pass's beads: the pass whose export a
   /// thread took on (claimed) and the one whose export is complete (done). Any run may export
   /// another's beads if that run has not begun, so no run ever waits on one that is not running.
@@ -152,7 +158,7 @@ class Stepper {
   /// Per thread run: its pair kernels that read the next runs' beads are done (this step).
   std::unique_ptr<std::atomic<bool>[]> reads_done_;
   struct RunTimes {
-    double pair = 0, total = 0;  // [s], only with timing on
+    double pair = 0, total = 0, halo = 0, ghosts = 0;  // [s], only with timing on
   };
   std::vector<RunTimes> run_times_;  // per thread run
   bool timing_ = false;

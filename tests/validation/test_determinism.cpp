@@ -144,14 +144,23 @@ TEST(Determinism, ResultRingsGiveTheBytesOfSlots) {
 // threads on 2 cores it also runs a pass whose runs take turns on one thread, and which must
 // not wait on each other.
 TEST(Determinism, HaloGivesTheBytesOfRunsReadingEachOther) {
-  expect_bytes_of_the_default([](dem::Stepper& shared) { shared.set_halo(false); },
-                              [](const dem::Stepper& as_built, const dem::Stepper& shared) {
-                                EXPECT_EQ(shared.halo_plan().evaluated_twice, 0u);
-                                if (as_built.threads() > 1) {
-                                  EXPECT_GT(as_built.halo_plan().evaluated_twice, 0u);
-                                  EXPECT_GT(as_built.halo_plan().ghosts, 0u);
-                                }
-                              });
+  for (const dem::HaloMode mode : {dem::HaloMode::always, dem::HaloMode::never}) {
+    SCOPED_TRACE(int(mode));
+    expect_bytes_of_the_default(
+        [&](dem::Stepper& other) { other.set_halo_mode(mode); },
+        [&](const dem::Stepper& as_built, const dem::Stepper& other) {
+          const dem::StepperTimers &a = as_built.timers(), &o = other.timers();
+          if (as_built.threads() == 1) return;
+          // As built, the stepper measured both ways, switching between them.
+          EXPECT_GT(a.halo_passes, 0);
+          EXPECT_LT(a.halo_passes, a.multi_run_passes);
+          EXPECT_EQ(o.halo_passes, mode == dem::HaloMode::always ? o.multi_run_passes : 0);
+          if (mode == dem::HaloMode::always) {
+            EXPECT_GT(other.halo_plan().evaluated_twice, 0u);
+            EXPECT_GT(other.halo_plan().ghosts, 0u);
+          }
+        });
+  }
 }
 
 // The table of pair kinds changes speed only: the stepper that reads the constants through it

@@ -1,0 +1,71 @@
+#pragma once
+// Whether a multi-run force pass uses the halo (halo_plan.hpp), chosen by measuring.
+//
+// The halo trades the lines that cross between the cores during a pass for work of its own: the
+// candidates across a run boundary evaluated twice and the ghost records copied. Which costs
+// less depends on the boundary's size against the runs' work and on how far apart the host
+// placed the cores, which can change while a run goes on. So the stepper times its force passes
+// in both ways, in alternated stretches, keeps the faster for a while, and measures again. The
+// choice changes only who computes what: every pass gives the same bits either way.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace gs::dem {
+
+/// How the stepper decides whether a multi-run force pass uses the halo.
+enum class HaloMode {
+  measured,  ///< the faster way, as HaloChoice measures it (the default)
+  always,
+  never,  ///< the runs read and write each other's records during the pass
+};
+
+class HaloChoice {
+ public:
+  static constexpr int kStretch = 12;   ///< passes per measured stretch (the first not counted)
+  static constexpr int kStretches = 4;  ///< stretches per measurement, alternating the two ways
+  static constexpr std::int64_t kHold = 3000;  ///< passes the faster way is kept before the next
+
+  /// Whether the next pass uses the halo.
+  bool next() const { return measuring_ ? (stretch_ % 2 == 0) : chosen_; }
+
+  /// The pass that next() chose took `seconds` [s].
+  void record(double seconds) {
+    if (!measuring_) {
+      if (++held_ >= kHold) start_measuring();
+      return;
+    }
+    if (pass_ > 0) (stretch_ % 2 == 0 ? with_ : without_).push_back(seconds);
+    if (++pass_ < kStretch) return;
+    pass_ = 0;
+    if (++stretch_ < kStretches) return;
+    chosen_ = median(with_) <= median(without_);
+    measuring_ = false;
+    held_ = 0;
+    ++measurements_;
+  }
+
+  /// The way the last measurement chose, and how many measurements were completed.
+  bool chosen() const { return chosen_; }
+  std::int64_t measurements() const { return measurements_; }
+
+ private:
+  void start_measuring() {
+    measuring_ = true;
+    stretch_ = pass_ = 0;
+    with_.clear();
+    without_.clear();
+  }
+  static double median(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  }
+
+  bool measuring_ = true, chosen_ = true;
+  int stretch_ = 0, pass_ = 0;
+  std::int64_t held_ = 0, measurements_ = 0;
+  std::vector<double> with_, without_;  ///< pass times of the current measurement [s]
+};
+
+}  // namespace gs::dem
