@@ -129,9 +129,10 @@ int run_bench(const RunOptions& o) {
   if (!o.simd.empty()) stepper.set_pair_kernel_isa(dem::parse_pair_kernel_isa(o.simd, "--simd"));
   stepper.set_result_rings(o.result_rings);
   stepper.set_pair_tables(o.pair_tables);
-  stepper.set_halo_mode(o.halo == "always"  ? dem::HaloMode::always
-                        : o.halo == "never" ? dem::HaloMode::never
-                                            : dem::HaloMode::measured);
+  stepper.set_halo_mode(o.halo == "always"     ? dem::HaloMode::always
+                        : o.halo == "never"    ? dem::HaloMode::never
+                        : o.halo == "compared" ? dem::HaloMode::compared
+                                               : dem::HaloMode::measured);
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
@@ -193,6 +194,13 @@ int run_bench(const RunOptions& o) {
         static_cast<long long>(t.multi_run_passes - multi_run_passes0), h.evaluated_twice, h.ghosts,
         t.force_runs_thread > 0 ? 100 * t.halo_thread / t.force_runs_thread : 0.0,
         t.force_runs_thread > 0 ? 100 * t.ghost_thread / t.force_runs_thread : 0.0);
+    const dem::HaloChoice& choice = stepper.halo_choice();
+    if (o.halo == "compared" && choice.median_without() > 0)
+      std::printf(
+          "  halo compared in alternated stretches of %d passes: median pass %.2f us with, "
+          "%.2f us without; halo_speedup=%.4f\n",
+          dem::HaloChoice::kStretch, 1e6 * choice.median_with(), 1e6 * choice.median_without(),
+          choice.median_without() / choice.median_with());
   }
   std::printf("  contact constants: %s\n", !o.pair_tables ? "per candidate (as asked)"
                                            : stepper.candidates().lanes.coded
@@ -269,10 +277,11 @@ void add_bench_command(CLI::App& app) {
   run->add_option("--halo", r->halo,
                   "With several threads: measured (the default: whichever the stepper measures "
                   "faster), always (ghost records and the candidates across runs evaluated "
-                  "twice) or never (the runs read each other's records during the pass); the "
-                  "same bits")
+                  "twice), never (the runs read each other's records during the pass) or "
+                  "compared (both, in alternated stretches throughout, with their median pass "
+                  "times); the same bits")
       ->capture_default_str()
-      ->check(CLI::IsMember({"measured", "always", "never"}));
+      ->check(CLI::IsMember({"measured", "always", "never", "compared"}));
   run->callback([r] { run_bench(*r); });
 
   add_bench_kernel_command(*bench);

@@ -19,6 +19,9 @@ enum class HaloMode {
   measured,  ///< the faster way, as HaloChoice measures it (the default)
   always,
   never,  ///< the runs read and write each other's records during the pass
+  /// Both ways in alternated stretches throughout, every pass time kept (for benchmarks: the
+  /// two ways compared in one run, each stretch next to the other in time).
+  compared,
 };
 
 class HaloChoice {
@@ -26,6 +29,9 @@ class HaloChoice {
   static constexpr int kStretch = 12;   ///< passes per measured stretch (the first not counted)
   static constexpr int kStretches = 4;  ///< stretches per measurement, alternating the two ways
   static constexpr std::int64_t kHold = 3000;  ///< passes the faster way is kept before the next
+
+  /// keep: measure throughout and keep every pass time (HaloMode::compared).
+  explicit HaloChoice(bool keep = false) : keep_(keep) {}
 
   /// Whether the next pass uses the halo.
   bool next() const { return measuring_ ? (stretch_ % 2 == 0) : chosen_; }
@@ -36,7 +42,10 @@ class HaloChoice {
       if (++held_ >= kHold) start_measuring();
       return;
     }
-    if (pass_ > 0) (stretch_ % 2 == 0 ? with_ : without_).push_back(seconds);
+    if (pass_ > 0) {
+      (stretch_ % 2 == 0 ? with_ : without_).push_back(seconds);
+      if (keep_) (stretch_ % 2 == 0 ? kept_with_ : kept_without_).push_back(seconds);
+    }
     if (++pass_ < kStretch) return;
     pass_ = 0;
     if (++stretch_ < kStretches) return;
@@ -44,11 +53,15 @@ class HaloChoice {
     measuring_ = false;
     held_ = 0;
     ++measurements_;
+    if (keep_) start_measuring();
   }
 
   /// The way the last measurement chose, and how many measurements were completed.
   bool chosen() const { return chosen_; }
   std::int64_t measurements() const { return measurements_; }
+  /// With keep: the median pass time with and without the halo over every measurement [s].
+  double median_with() const { return kept_with_.empty() ? 0 : median(kept_with_); }
+  double median_without() const { return kept_without_.empty() ? 0 : median(kept_without_); }
 
  private:
   void start_measuring() {
@@ -62,10 +75,11 @@ class HaloChoice {
     return v[v.size() / 2];
   }
 
-  bool measuring_ = true, chosen_ = true;
+  bool keep_ = false, measuring_ = true, chosen_ = true;
   int stretch_ = 0, pass_ = 0;
   std::int64_t held_ = 0, measurements_ = 0;
-  std::vector<double> with_, without_;  ///< pass times of the current measurement [s]
+  std::vector<double> with_, without_;            ///< pass times of the current measurement [s]
+  std::vector<double> kept_with_, kept_without_;  ///< with keep: of every measurement [s]
 };
 
 }  // namespace gs::dem

@@ -476,8 +476,9 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // records stay at their slots for contact_report, so it runs without the halo.
   const bool record = record_contacts_ && !drift_next;
   const bool multi_run = !record && split.size() > 2;
-  const bool halo = multi_run && (halo_mode_ == HaloMode::always ||
-                                  (halo_mode_ == HaloMode::measured && halo_choice_.next()));
+  const bool measured = halo_mode_ == HaloMode::measured || halo_mode_ == HaloMode::compared;
+  const bool halo =
+      multi_run && (halo_mode_ == HaloMode::always || (measured && halo_choice_.next()));
   if (halo && !halo_current_) {
     plan_halo(halo_, cand, block_groups_, j_layout_, n, kBeadBlock);
     pair_beads_.resize(n + halo_.ghosts);
@@ -832,7 +833,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       ++timers_.multi_run_passes;
       if (halo) ++timers_.halo_passes;
       // From before the lay-out and the halo's plan, which the halo makes more costly.
-      if (halo_mode_ == HaloMode::measured) halo_choice_.record(seconds_since(layout_start));
+      if (measured) halo_choice_.record(seconds_since(layout_start));
     }
   }
   if (timing_)

@@ -92,8 +92,12 @@ class Stepper {
   /// Whether a force pass of several thread runs exchanges ghost records and evaluates the
   /// candidates across runs twice (halo_plan.hpp): by default where measured faster
   /// (halo_choice.hpp). Results do not depend on it.
-  void set_halo_mode(HaloMode mode) { halo_mode_ = mode; }
+  void set_halo_mode(HaloMode mode) {
+    halo_mode_ = mode;
+    halo_choice_ = HaloChoice(mode == HaloMode::compared);
+  }
   HaloMode halo_mode() const { return halo_mode_; }
+  const HaloChoice& halo_choice() const { return halo_choice_; }
   /// The halo of the last multi-run force pass (for tests and benchmarks).
   const HaloPlan& halo_plan() const { return halo_; }
   /// The layouts of the last force pass (for tests and benchmarks).

@@ -235,5 +235,19 @@ TEST_F(CliInputs, BenchCoresTimesACacheLineBetweenTwoCpus) {
   expect_refused({"bench", "cores", "--cpus", "0,1000"}, {"--cpus", "CPU 1000", "expected one of"});
 }
 
+TEST_F(CliInputs, BenchRunComparesTheHaloWithTheRunsReadingEachOther) {
+  const std::string scene = std::string(GS_SOURCE_DIR) + "/data/bench/packed_4100.json";
+  const Outcome o = run_cli({"bench", "run", "--scene", scene, "--steps", "150", "--warmup", "0",
+                             "--threads", "2", "--halo", "compared"},
+                            dir_);
+  ASSERT_EQ(o.status, 0) << o.output;
+  const std::size_t at = o.output.find("halo_speedup=");
+  ASSERT_NE(at, std::string::npos) << o.output;
+  EXPECT_GT(std::stod(o.output.substr(at + 13)), 0.0) << o.output;
+  EXPECT_NE(o.output.find("candidates evaluated twice"), std::string::npos) << o.output;
+  expect_refused({"bench", "run", "--scene", scene, "--halo", "sometimes"},
+                 {"--halo", "sometimes", "measured"});
+}
+
 }  // namespace
 }  // namespace gs::cli

@@ -1,5 +1,6 @@
 // HaloChoice: alternated stretches of passes with and without the halo, the faster way kept for
-// kHold passes, then measured again; a disturbed pass does not decide.
+// kHold passes, then measured again; a disturbed pass does not decide; compared, it measures
+// throughout and keeps the medians.
 
 #include "dem/halo_choice.hpp"
 
@@ -37,6 +38,18 @@ TEST(HaloChoice, KeepsTheFasterWayAndMeasuresAgain) {
   EXPECT_EQ(choice.measurements(), 2);
   EXPECT_FALSE(choice.chosen());
   EXPECT_FALSE(choice.next());
+}
+
+TEST(HaloChoice, ComparedKeepsMeasuringAndKeepsEveryPassTime) {
+  HaloChoice choice(true);
+  measure(choice, 3.0, 4.0);
+  measure(choice, 1.0, 2.0, 1000.0);
+  measure(choice, 1.0, 2.0);
+  EXPECT_EQ(choice.measurements(), 3);
+  EXPECT_EQ(choice.median_with(), 1.0);
+  EXPECT_EQ(choice.median_without(), 2.0);
+  // No hold: the next pass starts the next measurement with the halo.
+  EXPECT_TRUE(choice.next());
 }
 
 }  // namespace
