@@ -26,12 +26,18 @@ enum class HaloMode {
 
 class HaloChoice {
  public:
-  static constexpr int kStretch = 12;   ///< passes per measured stretch (the first not counted)
-  static constexpr int kStretches = 4;  ///< stretches per measurement, alternating the two ways
+  static constexpr int kStretch = 12;  ///< passes per measured stretch (the first not counted)
+  /// Stretches per measurement, alternating the two ways: each pair of them is one comparison
+  /// of the two ways next to each other in time, and the measurement is the median of those.
+  static constexpr int kStretches = 16;
   static constexpr std::int64_t kHold = 3000;  ///< passes the faster way is kept before the next
+  /// Passes with the halo before the first measurement: the first passes of a run, with cold
+  /// caches and runs of blocks not yet balanced (block_schedule.hpp), would mislead it.
+  static constexpr std::int64_t kSettle = 200;
 
   /// keep: measure throughout and keep every pass time (HaloMode::compared).
-  explicit HaloChoice(bool keep = false) : keep_(keep) {}
+  explicit HaloChoice(bool keep = false)
+      : keep_(keep), measuring_(keep), held_(keep ? 0 : kHold - kSettle) {}
 
   /// Whether the next pass uses the halo.
   bool next() const { return measuring_ ? (stretch_ % 2 == 0) : chosen_; }
@@ -43,13 +49,20 @@ class HaloChoice {
       return;
     }
     if (pass_ > 0) {
-      (stretch_ % 2 == 0 ? with_ : without_).push_back(seconds);
+      stretch_times_.push_back(seconds);
       if (keep_) (stretch_ % 2 == 0 ? kept_with_ : kept_without_).push_back(seconds);
     }
     if (++pass_ < kStretch) return;
     pass_ = 0;
+    // The median pass of a stretch with the halo, then the gain of the halo over the stretch
+    // without that follows it.
+    if (stretch_ % 2 == 0)
+      with_median_ = median(stretch_times_);
+    else
+      gains_.push_back(median(stretch_times_) / with_median_);
+    stretch_times_.clear();
     if (++stretch_ < kStretches) return;
-    chosen_ = median(with_) <= median(without_);
+    chosen_ = median(gains_) >= 1;
     measuring_ = false;
     held_ = 0;
     ++measurements_;
@@ -67,18 +80,20 @@ class HaloChoice {
   void start_measuring() {
     measuring_ = true;
     stretch_ = pass_ = 0;
-    with_.clear();
-    without_.clear();
+    stretch_times_.clear();
+    gains_.clear();
   }
   static double median(std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
     return v[v.size() / 2];
   }
 
-  bool keep_ = false, measuring_ = true, chosen_ = true;
+  bool keep_ = false, measuring_ = false, chosen_ = true;
   int stretch_ = 0, pass_ = 0;
   std::int64_t held_ = 0, measurements_ = 0;
-  std::vector<double> with_, without_;            ///< pass times of the current measurement [s]
+  std::vector<double> stretch_times_;  ///< pass times of the current stretch [s]
+  double with_median_ = 0;             ///< of the last stretch with the halo [s]
+  std::vector<double> gains_;          ///< pass time without over with, per pair of stretches
   std::vector<double> kept_with_, kept_without_;  ///< with keep: of every measurement [s]
 };
 

@@ -24,6 +24,12 @@ int measure(HaloChoice& choice, double with, double without, double spike = 1) {
 
 TEST(HaloChoice, KeepsTheFasterWayAndMeasuresAgain) {
   HaloChoice choice;
+  // The first passes use the halo, unmeasured.
+  for (std::int64_t p = 0; p < HaloChoice::kSettle; ++p) {
+    EXPECT_TRUE(choice.next());
+    choice.record(9.0);
+  }
+  EXPECT_EQ(choice.measurements(), 0);
   EXPECT_EQ(measure(choice, 1.0, 2.0), HaloChoice::kStretch * HaloChoice::kStretches / 2);
   EXPECT_EQ(choice.measurements(), 1);
   EXPECT_TRUE(choice.chosen());
