@@ -460,7 +460,17 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // the records live in rings per run (i_side_layout.hpp, j_side_layout.hpp), laid out again
   // when the candidates or the runs change.
   const std::size_t blocks = block_count(n);
-  const std::vector<std::size_t> split = force_schedule_.next_split(blocks, threads_);
+  // Only a run's last evaluation is recorded, and only on request (an output step). Its result
+  // records stay at their slots for contact_report, so it runs without the halo.
+  const bool record = record_contacts_ && !drift_next;
+  const bool multi_run = !record && threads_ > 1 && blocks > 1;
+  const bool measured = halo_mode_ == HaloMode::measured || halo_mode_ == HaloMode::compared;
+  const bool halo =
+      multi_run && (halo_mode_ == HaloMode::always || (measured && halo_choice_.next()));
+  // The halo adds work to the runs next to a boundary, so the two ways balance their runs apart:
+  // each keeps its own schedule, and a measurement compares them each balanced.
+  BlockSchedule& schedule = halo ? halo_schedule_ : force_schedule_;
+  const std::vector<std::size_t> split = schedule.next_split(blocks, threads_);
   const auto layout_start = std::chrono::steady_clock::now();
   if (!layout_current_ || split != j_layout_.split) {
     ++timers_.layouts;
@@ -472,13 +482,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     layout_current_ = true;
     halo_current_ = false;
   }
-  // Only a run's last evaluation is recorded, and only on request (an output step). Its result
-  // records stay at their slots for contact_report, so it runs without the halo.
-  const bool record = record_contacts_ && !drift_next;
-  const bool multi_run = !record && split.size() > 2;
-  const bool measured = halo_mode_ == HaloMode::measured || halo_mode_ == HaloMode::compared;
-  const bool halo =
-      multi_run && (halo_mode_ == HaloMode::always || (measured && halo_choice_.next()));
   if (halo && !halo_current_) {
     plan_halo(halo_, cand, block_groups_, j_layout_, n, kBeadBlock);
     pair_beads_.resize(n + halo_.ghosts);
@@ -706,7 +709,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   {
     ScopedTimer timer(timing_, timers_.forces);
     for (int r = 0; r < threads_; ++r) reads_done_[std::size_t(r)].store(false);
-    force_schedule_.run_ranges(blocks, threads_, [&](int run, std::size_t first, std::size_t last) {
+    schedule.run_ranges(blocks, threads_, [&](int run, std::size_t first, std::size_t last) {
       std::atomic<bool>& reads_done = reads_done_[std::size_t(run)];
       bool drift = drift_next;
       // Summed locally and stored once: the runs' records share a cache line, and a write per

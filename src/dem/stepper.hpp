@@ -130,8 +130,9 @@ class Stepper {
   int threads_;
   PairKernelIsa isa_;
   tbb::task_arena arena_;
-  // Which thread takes which blocks, one schedule per parallel pass (block_schedule.hpp).
-  BlockSchedule drift_schedule_, force_schedule_;
+  // Which thread takes which blocks, one schedule per parallel pass (block_schedule.hpp), and one
+  // for the force pass with the halo.
+  BlockSchedule drift_schedule_, force_schedule_, halo_schedule_;
   /// Per bead block b: its candidates' lane groups start at block_groups_[b] (size blocks + 1).
   std::vector<std::size_t> block_groups_;
   /// Per bead block q: the lowest block whose candidates read q's beads (q itself if none below).
