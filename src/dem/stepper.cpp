@@ -454,9 +454,11 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // a fixed order, touch the walls, take their kicks and drift. Doing both while the block's
   // results and beads are in cache, rather than as two passes over everything, was measured
   // +5 % at 1 thread. It is safe because a candidate never reads a bead below its block: once
-  // the pair kernel has passed block b, nothing in the run reads b's beads again. Only the first
-  // blocks of a run whose beads earlier runs read (as j partners) must wait for those runs'
-  // kernels (see the two branches below). Because a record is read soon after it is written,
+  // the pair kernel has passed block b, nothing in the run reads b's beads again. Across runs,
+  // either each run reads the others' beads as ghost records and evaluates again the candidates
+  // it shares with them (the halo, halo_plan.hpp, where measured faster: halo_choice.hpp), or
+  // the first blocks of a run whose beads earlier runs read (as j partners) wait for those runs'
+  // kernels (the other two branches below). Because a record is read soon after it is written,
   // the records live in rings per run (i_side_layout.hpp, j_side_layout.hpp), laid out again
   // when the candidates or the runs change.
   const std::size_t blocks = block_count(n);
