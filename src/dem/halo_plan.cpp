@@ -9,8 +9,8 @@
 namespace gs::dem {
 
 void plan_halo(HaloPlan& out, const ContactCandidates& c,
-               const std::vector<std::size_t>& block_groups, const JSideLayout& j, std::size_t n,
-               std::size_t block) {
+               const std::vector<std::size_t>& block_groups, const JSideLayout& j,
+               std::size_t i_records, std::size_t n, std::size_t block) {
   const CandidateLanes& l = c.lanes;
   const std::size_t candidates = c.size();
   const std::size_t runs = j.split.size() - 1, blocks = j.split.back();
@@ -101,6 +101,7 @@ void plan_halo(HaloPlan& out, const ContactCandidates& c,
   }
 
   out.evaluated_twice = 0;
+  out.i_records = i_records;
   for (std::size_t r = 0; r < runs; ++r) {
     RunHalo& h = out.runs[r];
     const std::vector<std::size_t>& e = entries[r];
@@ -114,6 +115,9 @@ void plan_halo(HaloPlan& out, const ContactCandidates& c,
     lanes.pair_table = l.pair_table;
     lanes.coded = l.coded;
     const std::size_t halo_padded = lanes.padded_size();
+    // A lane group of records between two runs' halos, so that they never share a line.
+    h.i_side_first = out.i_records;
+    out.i_records += halo_padded + CandidateLanes::kLanes;
     lanes.j_slot.assign(halo_padded, 0);
     h.slot.assign(sorted.begin(), sorted.end());
     bool straddle_found = false;

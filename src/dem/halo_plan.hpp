@@ -39,9 +39,11 @@ struct RunHalo {
   /// the i-side results. Padding entries are inert on this run's first bead.
   CandidateLanes lanes;
   std::vector<Index> slot;  ///< per entry: the candidate's slot in the thin list
-  /// The i-side records of this run's beads that other runs' kernels compute (the lane group
+  /// The halo's i-side results go to records i_side_first + q of the pass's i-side array, past
+  /// the layout's. Those of this run's beads that other runs' kernels compute (the lane group
   /// straddling the run's first block, which belongs to the block below) are entries
   /// straddle_entry + (t - straddle_slot) for their slots t.
+  std::size_t i_side_first = 0;
   Index straddle_slot = 0, straddle_entry = 0;
   /// This run's beads that other runs read, in bead order: bead exported[q] is copied to ghost
   /// record n + ghost_first + q at the start of every pass.
@@ -63,16 +65,19 @@ struct HaloPlan {
   /// of another run than the evaluating one as its ghost record, the j-side record of another
   /// run's bead as the evaluating run's scratch.
   std::vector<Index> kernel_i, kernel_j, kernel_j_record;
-  std::size_t ghosts = 0;           ///< ghost records after the n beads
-  std::size_t scratch_first = 0;    ///< run r's scratch: j-side records scratch_first + r * 16 ...
-  std::size_t records = 0;          ///< j-side records the pass needs: the layout's and the scratch
+  std::size_t ghosts = 0;         ///< ghost records after the n beads
+  std::size_t scratch_first = 0;  ///< run r's scratch: j-side records scratch_first + r * 16 ...
+  std::size_t records = 0;        ///< j-side records the pass needs: the layout's and the scratch
+  std::size_t i_records =
+      0;  ///< i-side records the pass needs: the layout's and those of the halos
   std::size_t evaluated_twice = 0;  ///< candidates in the runs' halos (for reports)
 };
 
 /// Plans the halo of candidates `c` of n beads in blocks of `block` beads, block b's lane groups
-/// [block_groups[b], block_groups[b + 1]), for the runs and records of layout `j`.
+/// [block_groups[b], block_groups[b + 1]), for the runs and records of layout `j` and an i-side
+/// layout of `i_records` records.
 void plan_halo(HaloPlan& out, const ContactCandidates& c,
-               const std::vector<std::size_t>& block_groups, const JSideLayout& j, std::size_t n,
-               std::size_t block);
+               const std::vector<std::size_t>& block_groups, const JSideLayout& j,
+               std::size_t i_records, std::size_t n, std::size_t block);
 
 }  // namespace gs::dem

@@ -485,9 +485,10 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     halo_current_ = false;
   }
   if (halo && !halo_current_) {
-    plan_halo(halo_, cand, block_groups_, j_layout_, n, kBeadBlock);
+    plan_halo(halo_, cand, block_groups_, j_layout_, i_layout_.records, n, kBeadBlock);
     pair_beads_.resize(n + halo_.ghosts);
     cand.lanes.j_side.resize(std::max(j_layout_.records, halo_.records));
+    cand.lanes.i_side.resize(std::max(i_layout_.records, halo_.i_records));
     halo_current_ = true;
     ++timers_.halo_plans;
   }
@@ -503,11 +504,10 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     pair_args.j = halo_.kernel_j.data();
     pair_args.j_slot = halo_.kernel_j_record.data();
   }
-  // Where the bead updates of block q read their records: slot e at base[(e - first) & mask].
+  // Where the bead updates of block q read their records: slot e at base[e & mask].
   struct Records {
     SideResult* base;
     Index mask;
-    Index first = 0;
   };
   const auto j_records = [&](int run, std::size_t q) {
     if (record) return Records{cand.lanes.j_side.data(), Index(-1)};
@@ -521,8 +521,12 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   const auto i_lower_records = [&](std::size_t b) {
     const std::size_t writer = i_layout_.lower_writer[b];
     if (!halo || j_layout_.run_of[writer] == j_layout_.run_of[b]) return i_records(writer);
-    RunHalo& h = halo_.runs[std::size_t(j_layout_.run_of[b])];
-    return Records{h.lanes.i_side.data() + h.straddle_entry, Index(-1), h.straddle_slot};
+    // Slot e's record is entry straddle_entry + (e - straddle_slot) of the halo's, which lie
+    // past every slot.
+    const RunHalo& h = halo_.runs[std::size_t(j_layout_.run_of[b])];
+    return Records{cand.lanes.i_side.data() + (h.i_side_first + std::size_t(h.straddle_entry) -
+                                               std::size_t(h.straddle_slot)),
+                   Index(-1)};
   };
   if (!pair_tables_) pair_args.pair_code = nullptr;
   const PairPass pair_pass = pair_pass_for<Model>(isa_, pair_args.pair_code != nullptr);
@@ -607,7 +611,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       for (Index e = first_of[k]; e < first_of[k + 1]; ++e) {
         Row a, c;
         const Records& i_side = e < own_groups ? i_lower : i_own;
-        load_side(i_side.base[(e - i_side.first) & i_side.mask], a, c);
+        load_side(i_side.base[e & i_side.mask], a, c);
         lo += a;
         hi += c;
       }
@@ -767,6 +771,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
           ensure_ghosts();
           PairKernelArgs args = pair_kernel_args(c, history_dt, overlap_limit, pair_beads_.data(),
                                                  halo_.runs[self].lanes);
+          args.i_side = cand.lanes.i_side.data() + own.i_side_first;
           args.j_side = cand.lanes.j_side.data();
           if (!pair_tables_) args.pair_code = nullptr;
           timed(times.halo, [&] {
@@ -780,7 +785,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
           pair_step(b);
           update_block(b, drift, j_records(run, b));
         }
-        deferred_[self] = Deferred{};
       } else if (run == 0 && last < blocks) {
         // The first of several runs goes down from its top block, so that its kernels that read
         // the next run's beads come first and that run need not wait for them (below). A

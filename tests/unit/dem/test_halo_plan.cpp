@@ -58,7 +58,8 @@ void expect_halo_plan(const Chain& chain, const std::vector<std::size_t>& split)
   JSideLayout j;
   lay_out_j_side(j, c, chain.first_reader, n, kBlock, split);
   HaloPlan h;
-  plan_halo(h, c, chain.groups, j, n, kBlock);
+  const std::size_t i_records = l.padded_size() + 24;  // an i-side layout's, with a ring
+  plan_halo(h, c, chain.groups, j, i_records, n, kBlock);
   ASSERT_EQ(h.runs.size(), runs);
   const auto run_of = [&](Index k) { return std::size_t(j.run_of[std::size_t(k) / kBlock]); };
   const auto scratch_of = [&](Index record) -> long {
@@ -163,6 +164,13 @@ void expect_halo_plan(const Chain& chain, const std::vector<std::size_t>& split)
         }
   }
   EXPECT_EQ(h.evaluated_twice, twice);
+  // Each halo's i-side results past the layout's records, apart from the others'.
+  std::size_t i_end = i_records;
+  for (const RunHalo& run : h.runs) {
+    EXPECT_GE(run.i_side_first, i_end);
+    i_end = run.i_side_first + run.lanes.padded_size();
+  }
+  EXPECT_LE(i_end, h.i_records);
   if (runs == 1) {
     EXPECT_EQ(h.ghosts, 0u);
     EXPECT_EQ(twice, 0u);
