@@ -3,8 +3,11 @@
 # (data/bench/packed_4100.json: 4100 beads at 700 kPa, walls fixed), the same contact model in both
 # (in.packed_bench; the differences are listed in README.md).
 #
-# Each round runs, one after the other: grainsweep 1 thread, LIGGGHTS 1 process, grainsweep
-# 2 threads, LIGGGHTS 2 MPI processes, so that the two codes of a pair see the same machine load.
+# Each round runs, one after the other, LIGGGHTS 1 process, grainsweep 1 thread, grainsweep
+# 2 threads, LIGGGHTS 2 MPI processes (even rounds in the reverse order), so that the two runs of
+# every ratio are next to each other in time: the two codes of a pair see the same machine
+# load, and so do grainsweep's 1- and 2-thread runs. (A shared host's cores change speed for
+# stretches of a fraction of a second to seconds; `bench run --pass-times` shows them.)
 # Speed is particle-steps per second over the timed steps (after WARMUP untimed steps in both):
 # grainsweep prints particle_steps_per_s; for LIGGGHTS it is N*M/X from its last
 # "Loop time of X on P procs for N steps with M atoms" line. The last line of output is
@@ -55,11 +58,13 @@ printf '%-6s %5s %16s %16s %8s %8s\n' round cores grainsweep LIGGGHTS ratio "rt 
 gs1=() lg1=() gs2=() lg2=() r1=() r2=() s2=() rts=() far=()
 rt_limit=${RT_LIMIT:-250}
 for ((i = 1; i <= rounds; i++)); do
-  a=$(run_gs 1 full) b=$(run_lg 1)
+  if ((i % 2)); then
+    b=$(run_lg 1) a=$(run_gs 1 full) rt=$(round_trip) c=$(run_gs 2 full) d=$(run_lg 2)
+  else
+    rt=$(round_trip) d=$(run_lg 2) c=$(run_gs 2 full) a=$(run_gs 1 full) b=$(run_lg 1)
+  fi
   gs1+=("$a") lg1+=("$b") r1+=("$(ratio "$a" "$b")")
   printf '%-6s %5s %16s %16s %8s\n' "$i" 1 "$a" "$b" "${r1[-1]}"
-  rt=$(round_trip)
-  c=$(run_gs 2 full) d=$(run_lg 2)
   gs2+=("$c") lg2+=("$d") r2+=("$(ratio "$c" "$d")") s2+=("$(ratio "$c" "$a")") rts+=("$rt")
   printf '%-6s %5s %16s %16s %8s %8s\n' "$i" 2 "$c" "$d" "${r2[-1]}" "$rt"
   [[ $rt != n/a ]] && awk -v r="$rt" -v l="$rt_limit" 'BEGIN { exit !(r > l) }' && far+=("$i")

@@ -6,6 +6,7 @@
 #include "cli/pipeline_unavailable.hpp"
 #include "cli/subcommand.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "cli/option_checks.hpp"
 #include "core/error.hpp"
@@ -22,6 +24,7 @@
 #include "dem/observe/observables.hpp"
 #include "dem/simd/simd_level.hpp"
 #include "dem/stepper.hpp"
+#include "io/csv_writer.hpp"
 #include "io/lammps_data.hpp"
 #include "io/scene_json.hpp"
 #include "io/scene_writer.hpp"
@@ -112,7 +115,67 @@ struct RunOptions {
   bool result_rings = true;
   bool pair_tables = true;
   std::string halo = "measured";
+  std::string pass_times;  // CSV of every timed force pass; empty: none
 };
+
+/// The q-quantile of v (nearest rank; v not empty).
+double quantile(std::vector<double> v, double q) {
+  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size())));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+  return v[k];
+}
+
+/// Writes the trace of the timed force passes to `path` and says where the passes' time goes:
+/// a host that changes a core's speed shows as a wide spread of the pass times, a balance
+/// between the runs that lags as runs ending far apart.
+void write_pass_times(const std::string& path, const std::vector<dem::ForcePassTime>& trace,
+                      int threads) {
+  std::vector<std::string> columns = {"pass", "pass_s", "laid_out", "halo"};
+  for (int r = 0; r < threads; ++r) {
+    columns.push_back("run" + std::to_string(r) + "_start_s");
+    columns.push_back("run" + std::to_string(r) + "_end_s");
+  }
+  io::CsvWriter csv(path, columns);
+  const auto cell = [](double seconds) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", seconds);  // ns resolution
+    return std::string(text);
+  };
+  std::vector<double> pass, gap, last_start;
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    const dem::ForcePassTime& t = trace[k];
+    std::vector<std::string> row = {std::to_string(k), cell(t.seconds), t.laid_out ? "1" : "0",
+                                    t.halo ? "1" : "0"};
+    for (int r = 0; r < threads; ++r) {
+      const bool ran = std::size_t(r) < t.run_start.size();
+      row.push_back(ran ? cell(t.run_start[std::size_t(r)]) : "");
+      row.push_back(ran ? cell(t.run_end[std::size_t(r)]) : "");
+    }
+    csv.cells(row);
+    pass.push_back(t.seconds);
+    if (t.run_end.size() > 1 && !t.laid_out) {
+      const auto [first, last] = std::minmax_element(t.run_end.begin(), t.run_end.end());
+      gap.push_back(*last - *first);
+      last_start.push_back(*std::max_element(t.run_start.begin(), t.run_start.end()));
+    }
+  }
+  csv.close();
+  if (pass.empty()) return;
+  std::printf("  force passes: median %.2f us, 10 %% %.2f, 90 %% %.2f, 99 %% %.2f, longest %.1f",
+              1e6 * quantile(pass, 0.5), 1e6 * quantile(pass, 0.1), 1e6 * quantile(pass, 0.9),
+              1e6 * quantile(pass, 0.99), 1e6 * quantile(pass, 1.0));
+  if (!gap.empty()) {
+    double mean_gap = 0;
+    for (double g : gap) mean_gap += g;
+    mean_gap /= double(gap.size());
+    std::printf(
+        "; without a lay-out, the runs end %.2f us apart (median; mean %.2f, 90 %% %.2f) and "
+        "the last begins %.2f us into the pass (median)",
+        1e6 * quantile(gap, 0.5), 1e6 * mean_gap, 1e6 * quantile(gap, 0.9),
+        1e6 * quantile(last_start, 0.5));
+  }
+  std::printf("; every pass in %s\n", path.c_str());
+}
 
 void apply_variant(dem::Material& m, const std::string& variant) {
   if (variant == "no-rolling") m.rolling_friction = 0;
@@ -139,10 +202,16 @@ int run_bench(const RunOptions& o) {
   const std::int64_t halo_passes0 = stepper.timers().halo_passes,
                      multi_run_passes0 = stepper.timers().multi_run_passes;
   stepper.set_timing(true);
+  std::vector<dem::ForcePassTime> trace;
+  if (!o.pass_times.empty()) {
+    trace.reserve(std::size_t(o.steps) + 1);
+    stepper.set_pass_trace(&trace);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   stepper.run(o.steps);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stepper.set_pass_trace(nullptr);
   const dem::ContactCounts c = dem::count_contacts(s);
   const double n = double(s.particles.size());
   const double contacts = double(c.pair_contacts + c.wall_contacts);
@@ -202,6 +271,7 @@ int run_bench(const RunOptions& o) {
           dem::HaloChoice::kStretch, 1e6 * choice.median_with(), 1e6 * choice.median_without(),
           choice.median_without() / choice.median_with());
   }
+  if (!o.pass_times.empty()) write_pass_times(o.pass_times, trace, o.threads);
   std::printf("  contact constants: %s\n", !o.pair_tables ? "per candidate (as asked)"
                                            : stepper.candidates().lanes.coded
                                                ? "from the table of pair kinds"
@@ -282,6 +352,11 @@ void add_bench_command(CLI::App& app) {
                   "times); the same bits")
       ->capture_default_str()
       ->check(CLI::IsMember({"measured", "always", "never", "compared"}));
+  run->add_option("--pass-times", r->pass_times,
+                  "Write every timed force pass to this CSV: its wall time, whether its records "
+                  "were laid out anew, whether it used the halo, and each thread run's start and "
+                  "end from the pass's start [s]; a summary line says how they spread")
+      ->check(output_file());
   run->callback([r] { run_bench(*r); });
 
   add_bench_kernel_command(*bench);

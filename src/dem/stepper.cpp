@@ -474,6 +474,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   BlockSchedule& schedule = halo ? halo_schedule_ : force_schedule_;
   const std::vector<std::size_t> split = schedule.next_split(blocks, threads_);
   const auto layout_start = std::chrono::steady_clock::now();
+  const std::int64_t plans_before = timers_.layouts + timers_.halo_plans;
   if (!layout_current_ || split != j_layout_.split) {
     ++timers_.layouts;
     lay_out_j_side(j_layout_, cand, first_reader_, n, kBeadBlock, split, result_rings_);
@@ -722,6 +723,8 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       // block from each thread would bounce it between the cores.
       RunTimes times;
       const auto run_start = std::chrono::steady_clock::now();
+      if (pass_trace_)
+        times.start = std::chrono::duration<double>(run_start - layout_start).count();
       const auto pair_step = [&](std::size_t b) {
         bool pair_fault;
         if (timing_) {
@@ -823,8 +826,9 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
           deferred_[std::size_t(run)] = Deferred{first, wait};
         }
       }
-      if (timing_) {
+      if (timing_ || pass_trace_) {
         times.total = seconds_since(run_start);
+        if (pass_trace_) times.end = seconds_since(layout_start);
         run_times_[std::size_t(run)] = times;
       }
     });
@@ -843,6 +847,18 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       if (halo) ++timers_.halo_passes;
       // From before the lay-out and the halo's plan, which the halo makes more costly.
       if (measured) halo_choice_.record(seconds_since(layout_start));
+    }
+    if (pass_trace_) {
+      ForcePassTime& t = pass_trace_->emplace_back();
+      t.seconds = seconds_since(layout_start);
+      t.laid_out = timers_.layouts + timers_.halo_plans != plans_before;
+      t.halo = halo;
+      // One thread runs the whole pass as run 0.
+      const std::size_t runs = split.size() - 1;
+      for (std::size_t r = 0; r < runs; ++r) {
+        t.run_start.push_back(run_times_[r].start);
+        t.run_end.push_back(run_times_[r].end);
+      }
     }
   }
   if (timing_)

@@ -42,6 +42,17 @@ struct StepperTimers {
   double layout = 0;
 };
 
+/// One force pass as Stepper::set_pass_trace records it, times from the pass's start (before
+/// any lay-out of its records or plan of its halo) [s]: what a benchmark needs to see where
+/// several threads lose (a late start, the slower run, a pass slowed by the host).
+struct ForcePassTime {
+  double seconds = 0;     ///< the whole pass
+  bool laid_out = false;  ///< its records were laid out anew (or its halo planned)
+  bool halo = false;      ///< it used the halo (halo_plan.hpp)
+  /// Per thread run: when it began and ended.
+  std::vector<double> run_start, run_end;
+};
+
 class Stepper {
  public:
   /// threads: worker threads of this stepper's arena (>= 1). Results do not depend on it.
@@ -78,6 +89,8 @@ class Stepper {
   void set_pair_kernel_isa(PairKernelIsa isa);
   PairKernelIsa pair_kernel_isa() const { return isa_; }
   const StepperTimers& timers() const { return timers_; }
+  /// Appends every force pass's times to *out while set (nullptr: off, the default).
+  void set_pass_trace(std::vector<ForcePassTime>* out) { pass_trace_ = out; }
   /// Whether the result records of a force pass live in per-run rings (j_side_layout.hpp,
   /// i_side_layout.hpp; on by default). Results do not depend on it; off, for benchmarks, every
   /// record keeps its slot of the thin list.
@@ -164,10 +177,12 @@ class Stepper {
   std::unique_ptr<std::atomic<bool>[]> reads_done_;
   struct RunTimes {
     double pair = 0, total = 0, halo = 0, ghosts = 0;  // [s], only with timing on
+    double start = 0, end = 0;  // from the pass's start [s], only with a pass trace
   };
   std::vector<RunTimes> run_times_;  // per thread run
   bool timing_ = false;
   StepperTimers timers_;
+  std::vector<ForcePassTime>* pass_trace_ = nullptr;
   ContactConstants constants_;
   ContactCandidates candidates_;  // derived from state_.pairs, see contacts.hpp
   // The beads' positions, velocities and spins during a run (the pair pass reads them here, see

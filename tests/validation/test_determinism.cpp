@@ -163,6 +163,38 @@ TEST(Determinism, HaloGivesTheBytesOfRunsReadingEachOther) {
   }
 }
 
+// A trace of the force passes (bench run --pass-times) only watches: every step's pass is in it,
+// each thread run within its pass, and the bytes are those of a stepper without one.
+TEST(Determinism, APassTraceGivesTheBytesOfNone) {
+  std::vector<dem::ForcePassTime> trace;
+  expect_bytes_of_the_default(
+      [&](dem::Stepper& traced) {
+        trace.clear();
+        traced.set_pass_trace(&trace);
+      },
+      [&](const dem::Stepper&, const dem::Stepper& traced) {
+        // One pass per step, plus the first evaluation of the forces.
+        ASSERT_EQ(trace.size(), 1501u);
+        std::size_t multi_run = 0, laid_out = 0;
+        for (const dem::ForcePassTime& t : trace) {
+          ASSERT_FALSE(t.run_start.empty());
+          ASSERT_LE(t.run_start.size(), std::size_t(traced.threads()));
+          ASSERT_EQ(t.run_start.size(), t.run_end.size());
+          multi_run += t.run_start.size() > 1;
+          laid_out += t.laid_out;
+          for (std::size_t r = 0; r < t.run_start.size(); ++r) {
+            EXPECT_GE(t.run_start[r], 0.0);
+            EXPECT_LE(t.run_start[r], t.run_end[r]);
+            EXPECT_LE(t.run_end[r], t.seconds);
+          }
+        }
+        EXPECT_EQ(std::int64_t(multi_run), traced.timers().multi_run_passes);
+        if (traced.threads() > 1) {
+          EXPECT_GT(laid_out, 0u);
+        }
+      });
+}
+
 // The table of pair kinds changes speed only: the stepper that reads the constants through it
 // and one that reads them per candidate give the same bytes.
 TEST(Determinism, PairTablesGiveTheBytesOfPerCandidateConstants) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -247,6 +248,28 @@ TEST_F(CliInputs, BenchRunComparesTheHaloWithTheRunsReadingEachOther) {
   EXPECT_NE(o.output.find("candidates evaluated twice"), std::string::npos) << o.output;
   expect_refused({"bench", "run", "--scene", scene, "--halo", "sometimes"},
                  {"--halo", "sometimes", "measured"});
+}
+
+TEST_F(CliInputs, BenchRunWritesEveryTimedForcePass) {
+  const std::string scene = std::string(GS_SOURCE_DIR) + "/data/bench/packed_4100.json";
+  const std::string csv = dir_ + "/passes.csv";
+  const Outcome o = run_cli({"bench", "run", "--scene", scene, "--steps", "40", "--warmup", "5",
+                             "--threads", "2", "--pass-times", csv},
+                            dir_);
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find("force passes: median"), std::string::npos) << o.output;
+  std::ifstream in(csv);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "pass,pass_s,laid_out,halo,run0_start_s,run0_end_s,run1_start_s,run1_end_s");
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    // pass, its time, two flags and each run's start and end: both runs ran.
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 7) << line;
+    EXPECT_EQ(line.find(",,"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 40u);  // one force pass per timed step
 }
 
 }  // namespace
