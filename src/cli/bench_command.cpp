@@ -250,18 +250,21 @@ int run_bench(const RunOptions& o) {
     i_rings += (i_rings.empty() ? "" : " / ") + std::to_string(ring);
   std::printf("  result rings per run: j sides %zu, i sides %s records (of %zu candidates)\n",
               j_layout.ring_size, i_rings.c_str(), stepper.candidates().size());
-  std::printf("  result lay-outs %lld, halo plans %lld, %.1f %% of the wall time\n",
-              static_cast<long long>(t.layouts), static_cast<long long>(t.halo_plans),
-              100 * t.layout / seconds);
+  std::printf(
+      "  result lay-outs %lld, halo plans %lld, %.1f %% of the wall time; taken again from the "
+      "recent runs' %lld lay-outs, %lld halo histories\n",
+      static_cast<long long>(t.layouts), static_cast<long long>(t.halo_plans),
+      100 * t.layout / seconds, static_cast<long long>(t.layout_reuses),
+      static_cast<long long>(t.halo_refreshes));
   if (o.threads > 1) {
-    const dem::HaloPlan& h = stepper.halo_plan();
     std::printf(
         "  halo (%s): in %lld of %lld multi-run passes; %zu candidates evaluated twice, %zu "
-        "ghost beads (of the last plan); of the thread runs' time, %.1f %% in the halo, %.1f %% "
+        "ghost beads (of the last pass with the halo); of the thread runs' time, %.1f %% in the "
+        "halo, %.1f %% "
         "exporting or waiting for ghosts\n",
         o.halo.c_str(), static_cast<long long>(t.halo_passes - halo_passes0),
-        static_cast<long long>(t.multi_run_passes - multi_run_passes0), h.evaluated_twice, h.ghosts,
-        t.force_runs_thread > 0 ? 100 * t.halo_thread / t.force_runs_thread : 0.0,
+        static_cast<long long>(t.multi_run_passes - multi_run_passes0), t.halo_entries,
+        t.halo_ghosts, t.force_runs_thread > 0 ? 100 * t.halo_thread / t.force_runs_thread : 0.0,
         t.force_runs_thread > 0 ? 100 * t.ghost_thread / t.force_runs_thread : 0.0);
     const dem::HaloChoice& choice = stepper.halo_choice();
     if (o.halo == "compared" && choice.median_without() > 0)

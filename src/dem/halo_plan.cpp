@@ -161,4 +161,15 @@ void plan_halo(HaloPlan& out, const ContactCandidates& c,
   }
 }
 
+void refresh_halo_history(HaloPlan& plan, const CandidateLanes& l) {
+  for (RunHalo& h : plan.runs)
+    for (std::size_t q = 0; q < h.slot.size(); ++q) {
+      const std::size_t t = std::size_t(h.slot[q]);
+      h.lanes.xi_x[q] = l.xi_x[t];
+      h.lanes.xi_y[q] = l.xi_y[t];
+      h.lanes.xi_z[q] = l.xi_z[t];
+      h.lanes.status[q] = l.status[t];
+    }
+}
+
 }  // namespace gs::dem

@@ -80,4 +80,9 @@ void plan_halo(HaloPlan& out, const ContactCandidates& c,
                const std::vector<std::size_t>& block_groups, const JSideLayout& j,
                std::size_t i_records, std::size_t n, std::size_t block);
 
+/// Takes the tangential histories and statuses of every run's halo entries again from the
+/// thin list `l`, for a plan made earlier for the same candidates and runs: the histories are
+/// all that a pass changes in a halo, and a pass without the halo leaves them behind.
+void refresh_halo_history(HaloPlan& plan, const CandidateLanes& l);
+
 }  // namespace gs::dem

@@ -438,6 +438,35 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
   return done;
 }
 
+void Stepper::switch_layout(const std::vector<std::size_t>& split) {
+  if (!layout_current_) {
+    layout_cache_.clear();  // laid out for other candidates
+  } else {
+    RunsLayout kept;
+    kept.j = std::move(j_layout_);
+    kept.i = std::move(i_layout_);
+    if (halo_planned_) kept.halo = std::move(halo_);
+    kept.halo_planned = halo_planned_;
+    kept.last_use = pass_count_;
+    layout_cache_.keep(std::move(kept));
+  }
+  layout_current_ = true;
+  if (std::optional<RunsLayout> cached = layout_cache_.take(split)) {
+    j_layout_ = std::move(cached->j);
+    i_layout_ = std::move(cached->i);
+    halo_planned_ = cached->halo_planned;
+    if (halo_planned_) halo_ = std::move(cached->halo);
+    ++timers_.layout_reuses;
+    return;
+  }
+  const std::size_t n = state_.particles.size();
+  lay_out_j_side(j_layout_, candidates_, first_reader_, n, kBeadBlock, split, result_rings_);
+  lay_out_i_side(i_layout_, candidates_, block_groups_, first_reader_, j_layout_, n, kBeadBlock,
+                 result_rings_);
+  halo_planned_ = false;
+  ++timers_.layouts;
+}
+
 template <class Model, bool Loads>
 void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real history_dt) {
   DemState& s = state_;
@@ -476,22 +505,26 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   const auto layout_start = std::chrono::steady_clock::now();
   const std::int64_t plans_before = timers_.layouts + timers_.halo_plans;
   if (!layout_current_ || split != j_layout_.split) {
-    ++timers_.layouts;
-    lay_out_j_side(j_layout_, cand, first_reader_, n, kBeadBlock, split, result_rings_);
-    lay_out_i_side(i_layout_, cand, block_groups_, first_reader_, j_layout_, n, kBeadBlock,
-                   result_rings_);
+    switch_layout(split);
     cand.lanes.j_side.resize(j_layout_.records);
     cand.lanes.i_side.resize(i_layout_.records);
-    layout_current_ = true;
     halo_current_ = false;
   }
   if (halo && !halo_current_) {
-    plan_halo(halo_, cand, block_groups_, j_layout_, i_layout_.records, n, kBeadBlock);
+    if (halo_planned_) {
+      refresh_halo_history(halo_, cand.lanes);
+      ++timers_.halo_refreshes;
+    } else {
+      plan_halo(halo_, cand, block_groups_, j_layout_, i_layout_.records, n, kBeadBlock);
+      halo_planned_ = true;
+      ++timers_.halo_plans;
+    }
     pair_beads_.resize(n + halo_.ghosts);
     cand.lanes.j_side.resize(std::max(j_layout_.records, halo_.records));
     cand.lanes.i_side.resize(std::max(i_layout_.records, halo_.i_records));
     halo_current_ = true;
-    ++timers_.halo_plans;
+    timers_.halo_entries = halo_.evaluated_twice;
+    timers_.halo_ghosts = halo_.ghosts;
   }
   if (timing_) timers_.layout += seconds_since(layout_start);
   // A pass without the halo leaves the halo's copies of the histories behind.

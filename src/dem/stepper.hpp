@@ -14,6 +14,7 @@
 #include "dem/i_side_layout.hpp"
 #include "dem/integrate/row.hpp"
 #include "dem/j_side_layout.hpp"
+#include "dem/layout_cache.hpp"
 #include "dem/material.hpp"
 #include "dem/observe/contact_record.hpp"
 #include "dem/observe/run_observer.hpp"
@@ -37,8 +38,11 @@ struct StepperTimers {
   std::int64_t multi_run_passes = 0, halo_passes = 0;
   std::int64_t candidate_rebuilds = 0;
   /// Lay-outs of the result records and halo plans (after a thin-list build or a change of the
-  /// runs), and their wall time [s].
-  std::int64_t layouts = 0, halo_plans = 0;
+  /// runs), and their wall time [s]; lay-outs taken again from the stepper's cache of recent
+  /// runs, and halo plans whose histories were taken again from the thin list.
+  std::int64_t layouts = 0, halo_plans = 0, layout_reuses = 0, halo_refreshes = 0;
+  /// The halo of the last pass with one: candidates evaluated twice, ghost records.
+  std::size_t halo_entries = 0, halo_ghosts = 0;
   double layout = 0;
 };
 
@@ -159,10 +163,17 @@ class Stepper {
   JSideLayout j_layout_;
   ISideLayout i_layout_;
   bool layout_current_ = false, result_rings_ = true, pair_tables_ = true;
-  /// The halo of the force pass's runs (halo_current_: planned for the layout as it is, with the
-  /// thin list's histories of the last pass).
+  /// The halo of the force pass's runs (halo_planned_: planned for the layout as it is;
+  /// halo_current_: and holding the thin list's histories of the last pass).
   HaloPlan halo_;
-  bool halo_current_ = false;
+  bool halo_planned_ = false, halo_current_ = false;
+  /// Lay-outs and halo plans of recent other runs of blocks, for the thin list as it is
+  /// (measured at 4100 beads and 2 threads: 40-60 boundary moves per 4000 steps, each pass that
+  /// laid out and planned anew about 145 us longer than the others, 2.5-3 % of the time).
+  LayoutCache layout_cache_;
+  /// Keeps the current lay-out (and halo plan) in layout_cache_, then takes the one for
+  /// `split` from it, or lays it out anew.
+  void switch_layout(const std::vector<std::size_t>& split);
   HaloMode halo_mode_ = HaloMode::measured;
   HaloChoice halo_choice_;
   /// Per thread run, whether its ghost records hold this pass's beads: the pass whose export a

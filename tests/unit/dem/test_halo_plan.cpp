@@ -198,5 +198,42 @@ TEST(HaloPlan, ALaneGroupStraddlingARunBoundaryIsInTheUpperRunsHalo) {
   EXPECT_GT(straddling, 0u) << "the chain must have lane groups across block boundaries";
 }
 
+// A plan kept while passes went on without it takes the thin list's histories again, every entry
+// its own slot's, and keeps everything else it had.
+TEST(HaloPlan, ARefreshTakesEveryEntrysHistoryFromItsSlot) {
+  Chain chain = traced_chain(80, {1, 2, 5, 7});
+  JSideLayout j;
+  lay_out_j_side(j, chain.c, chain.first_reader, chain.n, kBlock, {0, 9, 13, chain.blocks});
+  HaloPlan h;
+  plan_halo(h, chain.c, chain.groups, j, chain.c.lanes.padded_size(), chain.n, kBlock);
+  const HaloPlan planned = h;
+  CandidateLanes& l = chain.c.lanes;
+  for (std::size_t t = 0; t < l.xi_x.size(); ++t) {
+    l.xi_x[t] = -0.5 * double(t + 1);
+    l.xi_y[t] = -0.25 * double(t + 1);
+    l.xi_z[t] = -0.125 * double(t + 1);
+    l.status[t] = ContactStatus((t + 1) % 3);
+  }
+  refresh_halo_history(h, l);
+  std::size_t entries = 0;
+  for (std::size_t r = 0; r < h.runs.size(); ++r) {
+    const CandidateLanes &got = h.runs[r].lanes, &before = planned.runs[r].lanes;
+    for (std::size_t q = 0; q < h.runs[r].slot.size(); ++q, ++entries) {
+      const std::size_t t = std::size_t(h.runs[r].slot[q]);
+      EXPECT_EQ(got.xi_x[q], l.xi_x[t]);
+      EXPECT_EQ(got.xi_y[q], l.xi_y[t]);
+      EXPECT_EQ(got.xi_z[q], l.xi_z[t]);
+      EXPECT_EQ(got.status[q], l.status[t]);
+      EXPECT_EQ(got.i[q], before.i[q]);
+      EXPECT_EQ(got.j[q], before.j[q]);
+      EXPECT_EQ(got.j_slot[q], before.j_slot[q]);
+      EXPECT_EQ(got.normal[q], before.normal[q]);
+    }
+  }
+  EXPECT_GT(entries, 0u);
+  EXPECT_EQ(h.kernel_i, planned.kernel_i);
+  EXPECT_EQ(h.kernel_j_record, planned.kernel_j_record);
+}
+
 }  // namespace
 }  // namespace gs::dem
