@@ -7,7 +7,7 @@ namespace gs::dem {
 void BlockSchedule::reset(std::size_t blocks, int threads) {
   split_.resize(std::size_t(threads) + 1);
   for (int t = 0; t <= threads; ++t) split_[t] = blocks * std::size_t(t) / std::size_t(threads);
-  busy_.assign(std::size_t(threads), 0.0);
+  busy_.assign(std::size_t(threads), RunBusy{});
   calls_ = 0;
 }
 
@@ -28,8 +28,10 @@ void BlockSchedule::rebalance_split(std::vector<std::size_t>& split,
 }
 
 void BlockSchedule::rebalance() {
-  rebalance_split(split_, busy_);
-  std::fill(busy_.begin(), busy_.end(), 0.0);
+  std::vector<double> busy(busy_.size());
+  for (std::size_t t = 0; t < busy.size(); ++t) busy[t] = busy_[t].seconds;
+  rebalance_split(split_, busy);
+  busy_.assign(busy_.size(), RunBusy{});
   calls_ = 0;
 }
 

@@ -44,7 +44,7 @@ class BlockSchedule {
           for (int t = r.begin(); t != r.end(); ++t) {
             const auto start = std::chrono::steady_clock::now();
             body(t, split_[t], split_[t + 1]);
-            busy_[t] +=
+            busy_[t].seconds +=
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           }
         },
@@ -83,7 +83,13 @@ class BlockSchedule {
   void rebalance();
 
   std::vector<std::size_t> split_;  // run t: blocks [split_[t], split_[t + 1])
-  std::vector<double> busy_;        // wall time of each run since the last rebalance [s]
+  // Wall time of each run since the last rebalance [s]. Each run adds its own at the end of
+  // every call, when the others may do the same: a line of its own, so that no run waits for
+  // the line to come back from another core.
+  struct alignas(128) RunBusy {
+    double seconds = 0;
+  };
+  std::vector<RunBusy> busy_;
   int calls_ = 0;
   tbb::static_partitioner partitioner_;
 };

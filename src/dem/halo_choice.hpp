@@ -31,19 +31,30 @@ class HaloChoice {
   /// of the two ways next to each other in time, and the measurement is the median of those.
   static constexpr int kStretches = 16;
   static constexpr std::int64_t kHold = 3000;  ///< passes the faster way is kept before the next
-  /// Passes with the halo before the first measurement: the first passes of a run, with cold
-  /// caches and runs of blocks not yet balanced (block_schedule.hpp), would mislead it.
+  /// Passes with the halo, then as many without, before the first measurement: the first
+  /// passes of a run have cold caches, and each way balances its runs of blocks with a schedule
+  /// of its own (block_schedule.hpp), which starts even and moves a boundary by one block at a
+  /// time, so a way measured before its runs were balanced looks slower than it is. (Seen at
+  /// 4100 beads and 2 threads with only the halo settled: the halo chosen in 2 of 3 runs while
+  /// 3-6 % slower than without; with both settled, none chosen in 3 of 3.)
   static constexpr std::int64_t kSettle = 200;
 
   /// keep: measure throughout and keep every pass time (HaloMode::compared).
   explicit HaloChoice(bool keep = false)
-      : keep_(keep), measuring_(keep), held_(keep ? 0 : kHold - kSettle) {}
+      : keep_(keep), measuring_(keep), settle_left_(keep ? 0 : 2 * kSettle) {}
 
   /// Whether the next pass uses the halo.
-  bool next() const { return measuring_ ? (stretch_ % 2 == 0) : chosen_; }
+  bool next() const {
+    if (settle_left_ > 0) return settle_left_ > kSettle;
+    return measuring_ ? (stretch_ % 2 == 0) : chosen_;
+  }
 
   /// The pass that next() chose took `seconds` [s].
   void record(double seconds) {
+    if (settle_left_ > 0) {
+      if (--settle_left_ == 0) start_measuring();
+      return;
+    }
     if (!measuring_) {
       if (++held_ >= kHold) start_measuring();
       return;
@@ -90,7 +101,7 @@ class HaloChoice {
 
   bool keep_ = false, measuring_ = false, chosen_ = true;
   int stretch_ = 0, pass_ = 0;
-  std::int64_t held_ = 0, measurements_ = 0;
+  std::int64_t settle_left_ = 0, held_ = 0, measurements_ = 0;
   std::vector<double> stretch_times_;  ///< pass times of the current stretch [s]
   double with_median_ = 0;             ///< of the last stretch with the halo [s]
   std::vector<double> gains_;          ///< pass time without over with, per pair of stretches

@@ -170,7 +170,7 @@ Stepper::Stepper(DemState& state, int threads)
       isa_(default_pair_kernel_isa()),
       arena_(threads_),
       ghost_exports_(std::make_unique<GhostExport[]>(std::size_t(threads_))),
-      reads_done_(std::make_unique<std::atomic<bool>[]>(std::size_t(threads_))) {
+      reads_done_(std::make_unique<ReadsDone[]>(std::size_t(threads_))) {
   if (threads != threads_)
     throw InputError(msg("threads = ", threads, ": expected 1 to ", max_worker_threads(),
                          " (4 x the hardware threads)"));
@@ -748,9 +748,9 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   run_times_.assign(std::size_t(threads_), RunTimes{});
   {
     ScopedTimer timer(timing_, timers_.forces);
-    for (int r = 0; r < threads_; ++r) reads_done_[std::size_t(r)].store(false);
+    for (int r = 0; r < threads_; ++r) reads_done_[std::size_t(r)].done.store(false);
     schedule.run_ranges(blocks, threads_, [&](int run, std::size_t first, std::size_t last) {
-      std::atomic<bool>& reads_done = reads_done_[std::size_t(run)];
+      std::atomic<bool>& reads_done = reads_done_[std::size_t(run)].done;
       bool drift = drift_next;
       // Summed locally and stored once: the runs' records share a cache line, and a write per
       // block from each thread would bounce it between the cores.
@@ -849,7 +849,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
         reads_done.store(true, std::memory_order_release);
         bool earlier_done = true;
         for (int r = 0; r < run && earlier_done; ++r)
-          earlier_done = reads_done_[std::size_t(r)].load(std::memory_order_acquire);
+          earlier_done = reads_done_[std::size_t(r)].done.load(std::memory_order_acquire);
         if (earlier_done) {
           const bool drift_waiting = drift && !fault_.load(std::memory_order_relaxed);
           for (std::size_t b = first; b < wait; ++b)

@@ -154,7 +154,9 @@ class Stepper {
   std::vector<std::size_t> block_groups_;
   /// Per bead block q: the lowest block whose candidates read q's beads (q itself if none below).
   std::vector<std::size_t> first_reader_;
-  struct Deferred {
+  // The per-run entries below are written by their runs during a pass, each on a line of its
+  // own (a shared line would go back and forth between the cores as the runs end).
+  struct alignas(128) Deferred {
     std::size_t first = 0, last = 0;  // blocks of a run finished after all runs
   };
   std::vector<Deferred> deferred_;  // per thread run
@@ -185,8 +187,11 @@ class Stepper {
   std::unique_ptr<GhostExport[]> ghost_exports_;
   std::uint64_t pass_count_ = 0;
   /// Per thread run: its pair kernels that read the next runs' beads are done (this step).
-  std::unique_ptr<std::atomic<bool>[]> reads_done_;
-  struct RunTimes {
+  struct alignas(128) ReadsDone {
+    std::atomic<bool> done{false};
+  };
+  std::unique_ptr<ReadsDone[]> reads_done_;
+  struct alignas(128) RunTimes {
     double pair = 0, total = 0, halo = 0, ghosts = 0;  // [s], only with timing on
     double start = 0, end = 0;  // from the pass's start [s], only with a pass trace
   };

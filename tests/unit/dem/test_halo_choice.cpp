@@ -1,4 +1,5 @@
-// HaloChoice: alternated stretches of passes with and without the halo, the faster way kept for
+// HaloChoice: both ways settled first, then alternated stretches of passes with and without the
+// halo, the faster way kept for
 // kHold passes, then measured again; a disturbed pass does not decide; compared, it measures
 // throughout and keeps the medians.
 
@@ -24,10 +25,10 @@ int measure(HaloChoice& choice, double with, double without, double spike = 1) {
 
 TEST(HaloChoice, KeepsTheFasterWayAndMeasuresAgain) {
   HaloChoice choice;
-  // The first passes use the halo, unmeasured.
-  for (std::int64_t p = 0; p < HaloChoice::kSettle; ++p) {
-    EXPECT_TRUE(choice.next());
-    choice.record(9.0);
+  // The first passes use the halo, then as many do not, unmeasured: both ways settle.
+  for (std::int64_t p = 0; p < 2 * HaloChoice::kSettle; ++p) {
+    EXPECT_EQ(choice.next(), p < HaloChoice::kSettle) << p;
+    choice.record(p < HaloChoice::kSettle ? 9.0 : 0.1);
   }
   EXPECT_EQ(choice.measurements(), 0);
   EXPECT_EQ(measure(choice, 1.0, 2.0), HaloChoice::kStretch * HaloChoice::kStretches / 2);
