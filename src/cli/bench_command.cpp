@@ -260,8 +260,7 @@ int run_bench(const RunOptions& o) {
     std::printf(
         "  halo (%s): in %lld of %lld multi-run passes; %zu candidates evaluated twice, %zu "
         "ghost beads (of the last pass with the halo); of the thread runs' time, %.1f %% in the "
-        "halo, %.1f %% "
-        "exporting or waiting for ghosts\n",
+        "halo, %.1f %% exporting or waiting for ghosts\n",
         o.halo.c_str(), static_cast<long long>(t.halo_passes - halo_passes0),
         static_cast<long long>(t.multi_run_passes - multi_run_passes0), t.halo_entries,
         t.halo_ghosts, t.force_runs_thread > 0 ? 100 * t.halo_thread / t.force_runs_thread : 0.0,

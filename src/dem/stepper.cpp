@@ -752,8 +752,8 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     schedule.run_ranges(blocks, threads_, [&](int run, std::size_t first, std::size_t last) {
       std::atomic<bool>& reads_done = reads_done_[std::size_t(run)].done;
       bool drift = drift_next;
-      // Summed locally and stored once: the runs' records share a cache line, and a write per
-      // block from each thread would bounce it between the cores.
+      // Summed locally and stored once, at the run's end: the record is read by the thread that
+      // reduces the pass, so a write per block would move its line between the cores.
       RunTimes times;
       const auto run_start = std::chrono::steady_clock::now();
       if (pass_trace_)

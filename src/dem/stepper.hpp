@@ -171,7 +171,7 @@ class Stepper {
   bool halo_planned_ = false, halo_current_ = false;
   /// Lay-outs and halo plans of recent other runs of blocks, for the thin list as it is
   /// (measured at 4100 beads and 2 threads: 40-60 boundary moves per 4000 steps, each pass that
-  /// laid out and planned anew about 145 us longer than the others, 2.5-3 % of the time).
+  /// laid out and planned anew about 140 us longer than the others, 4-5 % of the passes' time).
   LayoutCache layout_cache_;
   /// Keeps the current lay-out (and halo plan) in layout_cache_, then takes the one for
   /// `split` from it, or lays it out anew.
