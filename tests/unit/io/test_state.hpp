@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -51,11 +53,14 @@ inline dem::DemState make_packing() {
   return s;
 }
 
-/// A unique empty directory under the build tree, removed by the destructor.
+/// A unique empty directory under the build tree, removed by the destructor. The process id is
+/// part of its name: ctest runs each test case as a process of its own, several at a time, and
+/// cases of one fixture ask for the same name.
 class ScratchDir {
  public:
   explicit ScratchDir(const std::string& name)
-      : path_(std::filesystem::path(GS_BINARY_DIR) / "test_scratch" / name) {
+      : path_(std::filesystem::path(GS_BINARY_DIR) / "test_scratch" /
+              (name + "_" + std::to_string(::getpid()))) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
