@@ -201,6 +201,8 @@ int run_bench(const RunOptions& o) {
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
   const std::int64_t halo_passes0 = stepper.timers().halo_passes,
                      multi_run_passes0 = stepper.timers().multi_run_passes;
+  const std::uint64_t team_runs0 = stepper.run_team().runs(),
+                      taken_over0 = stepper.run_team().runs_taken_over();
   stepper.set_timing(true);
   std::vector<dem::ForcePassTime> trace;
   if (!o.pass_times.empty()) {
@@ -241,8 +243,10 @@ int run_bench(const RunOptions& o) {
   if (o.threads > 1 && t.forces > 0)
     std::printf(
         "  thread runs busy %.1f %% of the force passes (x %d threads), passes %.1f %% of "
-        "the wall time\n",
-        100 * t.force_runs_thread / (o.threads * t.forces), o.threads, 100 * t.forces / seconds);
+        "the wall time; %llu of %llu thread runs taken over by another thread\n",
+        100 * t.force_runs_thread / (o.threads * t.forces), o.threads, 100 * t.forces / seconds,
+        static_cast<unsigned long long>(stepper.run_team().runs_taken_over() - taken_over0),
+        static_cast<unsigned long long>(stepper.run_team().runs() - team_runs0));
   // Result records per thread run's ring (0: the records keep their slots of the thin list).
   const dem::JSideLayout& j_layout = stepper.j_side_layout();
   std::string i_rings;

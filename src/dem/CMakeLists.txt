@@ -1,5 +1,6 @@
 add_library(grainsweep_dem STATIC
   block_schedule.cpp
+  run_team.cpp
   build/random_packing.cpp
   build/tile.cpp
   contact/contact_model.cpp

@@ -14,13 +14,11 @@
 // The schedule decides only who computes a block, never what it computes or in which order
 // results are summed: a pass gives the same bits for any schedule and thread count.
 
-#include <oneapi/tbb/blocked_range.h>
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/partitioner.h>
-
 #include <chrono>
 #include <cstddef>
 #include <vector>
+
+#include "dem/run_team.hpp"
 
 namespace gs::dem {
 
@@ -28,34 +26,29 @@ class BlockSchedule {
  public:
   static constexpr int kRebalanceCalls = 64;
 
-  /// Calls body(run, first, last) once for every thread run, whose blocks [first, last) cover
-  /// [0, blocks) in order of run; body(0, 0, blocks) with one thread. Must run inside the caller's
-  /// task arena.
+  /// Calls body(run, first, last) once for every run of `team`, whose blocks [first, last) cover
+  /// [0, blocks) in order of run; body(0, 0, blocks) with one thread.
   template <class F>
-  void run_ranges(std::size_t blocks, int threads, F&& body) {
+  void run_ranges(RunTeam& team, std::size_t blocks, F&& body) {
+    const int threads = team.threads();
     if (threads <= 1 || blocks <= 1) {
       body(0, std::size_t(0), blocks);
       return;
     }
     fit(blocks, threads);
-    tbb::parallel_for(
-        tbb::blocked_range<int>(0, threads, 1),
-        [&](const tbb::blocked_range<int>& r) {
-          for (int t = r.begin(); t != r.end(); ++t) {
-            const auto start = std::chrono::steady_clock::now();
-            body(t, split_[t], split_[t + 1]);
-            busy_[t].seconds +=
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          }
-        },
-        partitioner_);
+    team.run([&](int t) {
+      const auto start = std::chrono::steady_clock::now();
+      body(t, split_[t], split_[t + 1]);
+      busy_[t].seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
     if (++calls_ == kRebalanceCalls) rebalance();
   }
 
   /// Calls body(b) once for every b in [0, blocks), each run's blocks in order.
   template <class F>
-  void run(std::size_t blocks, int threads, F&& body) {
-    run_ranges(blocks, threads, [&](int, std::size_t first, std::size_t last) {
+  void run(RunTeam& team, std::size_t blocks, F&& body) {
+    run_ranges(team, blocks, [&](int, std::size_t first, std::size_t last) {
       for (std::size_t b = first; b < last; ++b) body(b);
     });
   }
@@ -63,8 +56,11 @@ class BlockSchedule {
   std::size_t first_block(int run) const { return split_[run]; }
 
   /// The runs' blocks of the next run_ranges call: run t has [split[t], split[t + 1]).
-  std::vector<std::size_t> next_split(std::size_t blocks, int threads) {
-    if (threads <= 1 || blocks <= 1) return {0, blocks};
+  const std::vector<std::size_t>& next_split(std::size_t blocks, int threads) {
+    if (threads <= 1 || blocks <= 1) {
+      single_ = {0, blocks};
+      return single_;
+    }
     fit(blocks, threads);
     return split_;
   }
@@ -82,7 +78,8 @@ class BlockSchedule {
   }
   void rebalance();
 
-  std::vector<std::size_t> split_;  // run t: blocks [split_[t], split_[t + 1])
+  std::vector<std::size_t> split_;   // run t: blocks [split_[t], split_[t + 1])
+  std::vector<std::size_t> single_;  // the one run of a pass on one thread
   // Wall time of each run since the last rebalance [s]. Each run adds its own at the end of
   // every call, when the others may do the same: a line of its own, so that no run waits for
   // the line to come back from another core.
@@ -91,7 +88,6 @@ class BlockSchedule {
   };
   std::vector<RunBusy> busy_;
   int calls_ = 0;
-  tbb::static_partitioner partitioner_;
 };
 
 }  // namespace gs::dem

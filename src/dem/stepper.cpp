@@ -40,8 +40,8 @@ std::size_t block_count(std::size_t n) {
 /// Runs body(b, begin, end) for every block of beads, with the threads' share of the blocks
 /// chosen by `schedule` (dem/block_schedule.hpp). Each parallel pass keeps its own schedule.
 template <class F>
-void for_each_block(std::size_t n, int threads, BlockSchedule& schedule, F&& body) {
-  schedule.run(block_count(n), threads,
+void for_each_block(std::size_t n, RunTeam& team, BlockSchedule& schedule, F&& body) {
+  schedule.run(team, block_count(n),
                [&](std::size_t b) { body(b, b * kBeadBlock, std::min(n, (b + 1) * kBeadBlock)); });
 }
 
@@ -169,6 +169,7 @@ Stepper::Stepper(DemState& state, int threads)
       threads_(std::clamp(threads, 1, max_worker_threads())),
       isa_(default_pair_kernel_isa()),
       arena_(threads_),
+      team_(threads_),
       ghost_exports_(std::make_unique<GhostExport[]>(std::size_t(threads_))),
       reads_done_(std::make_unique<ReadsDone[]>(std::size_t(threads_))) {
   if (threads != threads_)
@@ -373,7 +374,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     for (int w = 0; w < 2; ++w) advance_wall(s.walls[w], s.time, dt);
     if (!drifted) {
       ScopedTimer timer(timing_, timers_.integrate);
-      for_each_block(n, threads_, drift_schedule_,
+      for_each_block(n, team_, drift_schedule_,
                      [&](std::size_t b, std::size_t begin, std::size_t end) {
                        DisplacementMax max;
                        // The same row operations as the bead pass's drift, so that a run split in
@@ -501,7 +502,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // The halo adds work to the runs next to a boundary, so the two ways balance their runs apart:
   // each keeps its own schedule, and a measurement compares them each balanced.
   BlockSchedule& schedule = halo ? halo_schedule_ : force_schedule_;
-  const std::vector<std::size_t> split = schedule.next_split(blocks, threads_);
+  const std::vector<std::size_t>& split = schedule.next_split(blocks, threads_);
   const auto layout_start = std::chrono::steady_clock::now();
   const std::int64_t plans_before = timers_.layouts + timers_.halo_plans;
   if (!layout_current_ || split != j_layout_.split) {
@@ -749,7 +750,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   {
     ScopedTimer timer(timing_, timers_.forces);
     for (int r = 0; r < threads_; ++r) reads_done_[std::size_t(r)].done.store(false);
-    schedule.run_ranges(blocks, threads_, [&](int run, std::size_t first, std::size_t last) {
+    schedule.run_ranges(team_, blocks, [&](int run, std::size_t first, std::size_t last) {
       std::atomic<bool>& reads_done = reads_done_[std::size_t(run)].done;
       bool drift = drift_next;
       // Summed locally and stored once, at the run's end: the record is read by the thread that

@@ -18,6 +18,7 @@
 #include "dem/material.hpp"
 #include "dem/observe/contact_record.hpp"
 #include "dem/observe/run_observer.hpp"
+#include "dem/run_team.hpp"
 #include "dem/simd/pair_kernel.hpp"
 #include "dem/simd/simd_level.hpp"
 #include "dem/state/dem_state.hpp"
@@ -59,7 +60,8 @@ struct ForcePassTime {
 
 class Stepper {
  public:
-  /// threads: worker threads of this stepper's arena (>= 1). Results do not depend on it.
+  /// threads: the threads of this stepper's passes (>= 1, the caller's included): its run team's
+  /// and its TBB arena's. Results do not depend on it.
   Stepper(DemState& state, int threads = 1);
 
   /// Advances `steps` steps (fewer if *stop becomes true, checked at step boundaries); returns
@@ -93,6 +95,8 @@ class Stepper {
   void set_pair_kernel_isa(PairKernelIsa isa);
   PairKernelIsa pair_kernel_isa() const { return isa_; }
   const StepperTimers& timers() const { return timers_; }
+  /// The threads of the per-step passes (their runs, and those taken over by another thread).
+  const RunTeam& run_team() const { return team_; }
   /// Appends every force pass's times to *out while set (nullptr: off, the default).
   void set_pass_trace(std::vector<ForcePassTime>* out) { pass_trace_ = out; }
   /// Whether the result records of a force pass live in per-run rings (j_side_layout.hpp,
@@ -147,6 +151,9 @@ class Stepper {
   int threads_;
   PairKernelIsa isa_;
   tbb::task_arena arena_;
+  // The threads of the per-step passes (drift, force): started once, not through the arena,
+  // whose other passes (list builds, deferred bead updates) are rare.
+  RunTeam team_;
   // Which thread takes which blocks, one schedule per parallel pass (block_schedule.hpp), and one
   // for the force pass with the halo.
   BlockSchedule drift_schedule_, force_schedule_, halo_schedule_;

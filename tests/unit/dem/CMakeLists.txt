@@ -6,6 +6,7 @@ grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_halo_plan.cpp
   test_layout_cache.cpp
   test_result_layout.cpp
+  test_run_team.cpp
   test_motion_law.cpp
   test_neighbor_list.cpp
   test_pair_kernel.cpp

@@ -4,7 +4,6 @@
 #include "dem/block_schedule.hpp"
 
 #include <gtest/gtest.h>
-#include <oneapi/tbb/task_arena.h>
 
 #include <atomic>
 #include <vector>
@@ -14,16 +13,13 @@ namespace {
 
 TEST(BlockSchedule, RunsEveryBlockOnceForAnyThreadAndBlockCount) {
   for (int threads = 1; threads <= 4; ++threads) {
-    tbb::task_arena arena(threads);
+    RunTeam team(threads);
     BlockSchedule schedule;
     for (std::size_t blocks : {0u, 1u, 2u, 3u, 7u, 33u}) {
       std::vector<std::atomic<int>> runs(blocks);
       // Past several rebalances, so that moved boundaries are covered too.
       const int calls = 3 * BlockSchedule::kRebalanceCalls + 5;
-      arena.execute([&] {
-        for (int c = 0; c < calls; ++c)
-          schedule.run(blocks, threads, [&](std::size_t b) { ++runs[b]; });
-      });
+      for (int c = 0; c < calls; ++c) schedule.run(team, blocks, [&](std::size_t b) { ++runs[b]; });
       for (std::size_t b = 0; b < blocks; ++b)
         EXPECT_EQ(runs[b].load(), calls) << "threads " << threads << ", blocks " << blocks;
     }
