@@ -72,11 +72,15 @@ class Run {
     report.dem_states = std::max(1, report.dem_states);
     stepper_threads_ = report.stepper_threads;
     const auto t0 = Clock::now();
-    // A DEM node's stepper runs its passes in a task_arena of its own (dem::Stepper) that the
-    // thread running the node enters; its other slots are filled by workers. The graph's own
+    // A DEM node's stepper runs its per-step passes on stepper_threads - 1 threads of its own
+    // (dem/run_team.hpp) beside the thread running the node, so the L DEM nodes step on L *
+    // stepper_threads <= threads threads whatever TBB's workers do. An analysis node running
+    // meanwhile takes one of TBB's workers beside them, so that more than `threads` threads may
+    // then be busy. Its rarer passes (list builds) run in a task_arena of its own
+    // that the node's thread enters, its other slots filled by TBB's workers. The graph's own
     // thread waits in this arena and does not join another, so counting it among the `threads`
-    // could leave a node that a worker runs without a helper. One more than `threads` lets
-    // `threads` workers step while that thread waits.
+    // could leave such a pass without a helper. One more than `threads` lets `threads` workers
+    // run while that thread waits.
     tbb::global_control workers(tbb::global_control::max_allowed_parallelism,
                                 std::size_t(report.threads) + 1);
     tbb::task_arena arena(report.threads);
