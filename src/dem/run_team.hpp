@@ -2,18 +2,19 @@
 // The threads of one stepper's parallel passes: the calling thread and threads - 1 workers of
 // its own, which wait between passes spinning for a short while, then asleep.
 //
-// A pass of the stepper is a few tens of microseconds at 2 threads (4100 beads), one pass per
-// step. Started through TBB's parallel_for, the second run began a median 1.1 us after the first
-// and the caller saw the last one end 1.0 us after it did: 2-4 % of a pass. Here a pass starts
-// with one store that the spinning workers see (a cache-line transfer between the cores), and
-// ends when the caller sees the count of runs left reach zero.
+// A pass of the stepper takes 50-100 us at 2 threads (4100 beads), one pass per step. Through
+// TBB's parallel_for the second run begins a median 1.1 us after the first, and the caller sees
+// the last one end 1.0 us after it does: 2-4 % of a pass. Here a pass starts with one store that
+// the spinning workers see (a cache-line transfer between the cores), and ends when the caller
+// sees the count of runs left reach zero: 0.1 us and 0.3 us.
 //
 // Run r is taken by worker r when it comes in time, so that each core reads back the data it
 // wrote in the last pass. Every run is claimed once, though, by whichever thread claims it
 // first: the caller, done with run 0, takes any run still unclaimed (a worker descheduled, or
 // asleep and not yet woken), so that a pass never waits for a thread that is not running. The
-// bodies must therefore give the same results whichever thread runs them, and must never wait
-// for a later run to begin (runs taken by one thread go in order of run).
+// bodies must therefore give the same results whichever thread runs them, and may wait only for
+// work that a running thread has taken on, never for another run to begin: one thread may take
+// several runs, one after the other, in any order.
 
 #include <atomic>
 #include <cstdint>
