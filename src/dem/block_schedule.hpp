@@ -53,15 +53,13 @@ class BlockSchedule {
     });
   }
 
-  std::size_t first_block(int run) const { return split_[run]; }
-
   /// The runs' blocks of the next run_ranges call: run t has [split[t], split[t + 1]).
   const std::vector<std::size_t>& next_split(std::size_t blocks, int threads) {
-    if (threads <= 1 || blocks <= 1) {
-      single_ = {0, blocks};
-      return single_;
-    }
-    fit(blocks, threads);
+    // One run: the next call with several blocks and threads sets the split up anew (fit).
+    if (threads <= 1 || blocks <= 1)
+      split_ = {0, blocks};
+    else
+      fit(blocks, threads);
     return split_;
   }
 
@@ -78,8 +76,7 @@ class BlockSchedule {
   }
   void rebalance();
 
-  std::vector<std::size_t> split_;   // run t: blocks [split_[t], split_[t + 1])
-  std::vector<std::size_t> single_;  // the one run of a pass on one thread
+  std::vector<std::size_t> split_;  // run t: blocks [split_[t], split_[t + 1])
   // Wall time of each run since the last rebalance [s]. Each run adds its own at the end of
   // every call, when the others may do the same: a line of its own, so that no run waits for
   // the line to come back from another core.

@@ -1,7 +1,6 @@
 // HaloChoice: both ways settled first, then alternated stretches of passes with and without the
-// halo, the faster way kept for
-// kHold passes, then measured again; a disturbed pass does not decide; compared, it measures
-// throughout and keeps the medians.
+// halo, the faster way kept for kHold passes, then measured again; a disturbed pass does not
+// decide; compared, it measures throughout and keeps the medians.
 
 #include "dem/halo_choice.hpp"
 
