@@ -252,8 +252,10 @@ int run_bench(const RunOptions& o) {
   std::string i_rings;
   for (std::size_t ring : stepper.i_side_layout().ring_size)
     i_rings += (i_rings.empty() ? "" : " / ") + std::to_string(ring);
-  std::printf("  result rings per run: j sides %zu, i sides %s records (of %zu candidates)\n",
-              j_layout.ring_size, i_rings.c_str(), stepper.candidates().size());
+  std::printf(
+      "  result rings per run: j sides %zu (%zu far records copied in), i sides %s records (of "
+      "%zu candidates)\n",
+      j_layout.ring_size, j_layout.far_records(), i_rings.c_str(), stepper.candidates().size());
   std::printf(
       "  result lay-outs %lld, halo plans %lld, %.1f %% of the wall time; taken again from the "
       "recent runs' %lld lay-outs, %lld halo histories\n",

@@ -7,14 +7,31 @@
 // record goes out to memory and comes back. Yet within one thread run only a window of them is
 // live at once: a kernel reads beads at most a few layers above its own, and a block's beads are
 // updated (their records read) as soon as the kernels that read them are done (the stepper's
-// force pass). So each run keeps its records in a ring, slot s at ring position s mod R, with R
-// a power of two no smaller than the widest window, and the ring (1.5 MB at 65,600 beads) stays
-// in cache. Two kinds of records keep their slot in the full array:
+// force pass). So each run keeps its records in a ring of R records, R no smaller than the
+// widest window, that stays in cache. Block q's records, slots [e0, e1), lie together at ring
+// positions (e0 mod R) + (s - e0): past the ring's end where they straddle it (the ring has the
+// longest block's records of slack), so that a bead update reads slot s at s - shift[q] without
+// a wrap. Live blocks are consecutive, and their records, at most R, make consecutive arcs of a
+// circle of R positions: no two live records share a place.
+//
+// The window is set by the candidates whose j lies farthest above their kernel's block. In a
+// layered packing those are few: the pairs across the periodic seam of the layers' cell order,
+// whose j is up to a layer further on than any other pair's. Left in the ring they double it
+// (65,600 beads over 4 x 4 cm: 31,800 records, 1.5 MB, past a 1 MB L2 cache). So in a single run
+// the 1 % of candidates that reach farthest are far records: the kernel writes them at their
+// slots, outside the ring, and the update of j's block copies them into its ring positions
+// before it sums them (65,600 beads: 1,350 far records, 0.8 %, and a ring of 17,340 records).
+//
+// Two kinds of records keep their slot in the full array:
 //
 //  * those of a run's first blocks that earlier runs read: they wait for those runs' kernels,
 //    which run concurrently, so their lifetime is not the window's;
 //  * every record of a recorded evaluation, which contact_report reads after the pass
 //    (the stepper then writes with the candidates' own j_slot).
+//
+// With several runs there are no far records: the first run goes down and updates a block only
+// once its lowest reader is done, so a far reader would hold the block's other records live
+// past the window.
 //
 // The layout changes only where records are stored, never what is stored or the order of any
 // sum: the bits of a step are the same with the rings as without.
@@ -28,29 +45,37 @@
 namespace gs::dem {
 
 struct JSideLayout {
-  /// R - 1, or -1 without rings (every record at its slot): record of slot s at
-  /// ring_base[run] + (s & ring_mask).
-  Index ring_mask = -1;
-  std::size_t ring_size = 0;  ///< R; 0 without rings
+  /// Ring positions per run (R), 0 without rings (every record at its slot).
+  std::size_t ring_size = 0;
   /// The thread runs' blocks it is laid out for: run t has blocks [split[t], split[t + 1]).
   std::vector<std::size_t> split;
   /// Per run: its blocks [split[t], waiting_end[t]) are read by earlier runs (at their slots).
   std::vector<std::size_t> waiting_end;
   std::vector<int> run_of;             ///< per block: the run it belongs to
   std::vector<std::size_t> ring_base;  ///< per run: its ring's first record
+  /// Per block with rings: its slots s are at ring position s - shift[q] of its run's ring.
+  std::vector<Index> shift;
   /// Per candidate (padded size): the record the pair kernel writes.
   std::vector<Index> record;
+  /// Far records, by the block of their j: block q's are at slots far_slot[far_first[q]] ..
+  /// far_slot[far_first[q + 1] - 1], to be copied to q's ring positions before its update
+  /// (empty without far records).
+  std::vector<std::size_t> far_first;
+  std::vector<Index> far_slot;
   /// Records the j-side array needs: the candidates' slots (padded), then the rings.
   std::size_t records = 0;
 
-  /// The j-side base and mask of block q of run `run`'s bead updates: q's records are at
-  /// base[s & mask] for q's slots s.
+  /// Where block q of run `run`'s bead updates read their records: slot s at
+  /// base_of(run, q) + s - shift_of(run, q).
   std::size_t base_of(int run, std::size_t q) const {
-    return ring_mask == -1 || q < waiting_end[std::size_t(run)] ? 0 : ring_base[std::size_t(run)];
+    return in_ring(run, q) ? ring_base[std::size_t(run)] : 0;
   }
-  Index mask_of(int run, std::size_t q) const {
-    return q < waiting_end[std::size_t(run)] ? Index(-1) : ring_mask;
+  Index shift_of(int run, std::size_t q) const { return in_ring(run, q) ? shift[q] : 0; }
+  /// Whether block q's records are in its run's ring (else at their slots).
+  bool in_ring(int run, std::size_t q) const {
+    return ring_size > 0 && q >= waiting_end[std::size_t(run)];
   }
+  std::size_t far_records() const { return far_slot.size(); }
 };
 
 /// Per block q of `block` beads: the lowest block whose candidates read q's beads (q if none

@@ -539,14 +539,21 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     pair_args.j = halo_.kernel_j.data();
     pair_args.j_slot = halo_.kernel_j_record.data();
   }
-  // Where the bead updates of block q read their records: slot e at base[e & mask].
+  // Where the bead updates of block q read their i-side records: slot e at base[e & mask].
   struct Records {
     SideResult* base;
     Index mask;
   };
+  // And their j-side records: slot e at base[e - shift]; in_ring: the far records are copied in.
+  struct JRecords {
+    SideResult* base;
+    Index shift;
+    bool in_ring;
+  };
   const auto j_records = [&](int run, std::size_t q) {
-    if (record) return Records{cand.lanes.j_side.data(), Index(-1)};
-    return Records{cand.lanes.j_side.data() + j_layout_.base_of(run, q), j_layout_.mask_of(run, q)};
+    if (record) return JRecords{cand.lanes.j_side.data(), 0, false};
+    return JRecords{cand.lanes.j_side.data() + j_layout_.base_of(run, q),
+                    j_layout_.shift_of(run, q), j_layout_.in_ring(run, q)};
   };
   const auto i_records = [&](std::size_t writer) {
     if (record) return Records{cand.lanes.i_side.data(), Index(-1)};
@@ -604,7 +611,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // loop of the other blocks is compiled without the wall terms. Everything the loop reads
   // through a capture or a member is read once, before it: its stores to the state (a status
   // byte may alias anything) would otherwise make the compiler reload them for every bead.
-  const auto bead_block = [&](auto walls, std::size_t b, bool drift, Records j_records) {
+  const auto bead_block = [&](auto walls, std::size_t b, bool drift, JRecords j_records) {
     constexpr bool kWalls = decltype(walls)::value;
     const std::size_t begin = b * kBeadBlock, end = std::min(n, begin + kBeadBlock);
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
@@ -615,7 +622,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     const Index own_groups = Index(block_groups_[b]);
     const Records i_lower = i_lower_records(b), i_own = i_records(b);
     const SideResult* j_side = j_records.base;
-    const Index j_mask = j_records.mask;
+    const Index j_shift = j_records.shift;
     const Index* const first_of = cand.first_of.data();
     const Index* const as_j_start = cand.as_j_start.data();
     PairBead* const beads = pair_beads_.data();
@@ -652,7 +659,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       }
       for (Index e = as_j_start[k]; e < as_j_start[k + 1]; ++e) {
         Row a, c;
-        load_side(j_side[e & j_mask], a, c);
+        load_side(j_side[e - j_shift], a, c);
         lo -= a;
         hi -= c;
       }
@@ -736,7 +743,15 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   };
   // A block needs the wall terms where a bead may touch a wall now (block_wall_reach_) or held
   // a wall contact at the last evaluation, which may have to be opened.
-  const auto update_block = [&](std::size_t b, bool drift, Records j_records) {
+  const auto update_block = [&](std::size_t b, bool drift, JRecords j_records) {
+    if (j_records.in_ring && !j_layout_.far_first.empty()) {
+      // The far records the kernels left at their slots (j_side_layout.hpp).
+      const SideResult* at_slots = cand.lanes.j_side.data();
+      for (std::size_t f = j_layout_.far_first[b]; f < j_layout_.far_first[b + 1]; ++f) {
+        const Index e = j_layout_.far_slot[f];
+        j_records.base[e - j_records.shift] = at_slots[e];
+      }
+    }
     const bool may_touch_walls = block_wall_reach_[b].low < s.walls[bottom].y ||
                                  block_wall_reach_[b].high > s.walls[top].y ||
                                  block_wall_held_[bottom][b] || block_wall_held_[top][b];

@@ -2,6 +2,7 @@
 // A chain of beads with a thin list of fixed reach, for the tests of the force pass's layouts.
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "dem/j_side_layout.hpp"
@@ -12,15 +13,18 @@ namespace gs::dem::fixture {
 constexpr std::size_t kBlock = 2;
 
 /// A chain of n beads in which bead k has the candidates (k, k + d) for every d in `reach`
-/// (where k + d < n), in (i, j) order and padded to whole lane groups, with the j-side slots,
-/// lane groups and first readers the stepper derives from such a list.
+/// (where k + d < n) and the pairs (k, j) of `extra` (j beyond every reach), in (i, j) order and
+/// padded to whole lane groups, with the j-side slots, lane groups and first readers the stepper
+/// derives from such a list.
 struct Chain {
   ContactCandidates c;
   std::vector<std::size_t> groups;
   FirstReaders first_reader;
   std::size_t n = 0, blocks = 0;
 
-  Chain(std::size_t beads, const std::vector<std::size_t>& reach) : n(beads) {
+  Chain(std::size_t beads, const std::vector<std::size_t>& reach,
+        const std::vector<std::pair<std::size_t, std::size_t>>& extra = {})
+      : n(beads) {
     blocks = (n + kBlock - 1) / kBlock;
     c.first_of.assign(n + 1, 0);
     for (std::size_t k = 0; k < n; ++k) {
@@ -30,6 +34,13 @@ struct Chain {
           c.j.push_back(Index(k + d));
           c.lanes.i.push_back(Index(k));
           c.lanes.j.push_back(Index(k + d));
+        }
+      for (const auto& [i, j] : extra)
+        if (i == k) {
+          c.pair.push_back(Index(c.pair.size()));
+          c.j.push_back(Index(j));
+          c.lanes.i.push_back(Index(i));
+          c.lanes.j.push_back(Index(j));
         }
       c.first_of[k + 1] = Index(c.j.size());
     }
