@@ -17,8 +17,12 @@ std::vector<std::size_t> block_lane_groups(const ContactCandidates& c, std::size
   return groups;
 }
 
-FirstReaders first_readers(const ContactCandidates& c, const std::vector<std::size_t>& groups,
-                           std::size_t block) {
+namespace {
+
+/// first_readers counting only the candidates t with !skip[t] (skip empty: all of them).
+FirstReaders first_readers_except(const ContactCandidates& c,
+                                  const std::vector<std::size_t>& groups, std::size_t block,
+                                  const std::vector<char>& skip) {
   const std::size_t blocks = groups.size() - 1;
   const CandidateLanes& lanes = c.lanes;
   FirstReaders first_reader(blocks + 1);
@@ -26,30 +30,12 @@ FirstReaders first_readers(const ContactCandidates& c, const std::vector<std::si
   for (std::size_t b = 0; b < blocks; ++b) {
     std::size_t reach = b + 1;  // a block always reads its own beads
     for (std::size_t t = groups[b]; t < groups[b + 1]; ++t)
-      reach = std::max(reach, std::size_t(std::max(lanes.i[t], lanes.j[t])) / block + 1);
+      if (t >= skip.size() || !skip[t])
+        reach = std::max(reach, std::size_t(std::max(lanes.i[t], lanes.j[t])) / block + 1);
     for (std::size_t q = b; q < reach; ++q) first_reader[q] = std::min(first_reader[q], b);
   }
   return first_reader;
 }
-
-std::size_t live_record_window(const std::vector<Index>& offsets, const FirstReaders& first_reader,
-                               std::size_t n, std::size_t block) {
-  const std::size_t blocks = (n + block - 1) / block;
-  // reach[b]: one past the highest block whose lowest reader is b.
-  std::vector<std::size_t> reach(blocks, 0);
-  for (std::size_t q = 0; q < blocks; ++q)
-    reach[first_reader[q]] = std::max(reach[first_reader[q]], q + 1);
-  std::size_t upto = 0, window = 0;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    upto = std::max({upto, reach[b], b + 1});
-    const std::size_t first_slot = std::size_t(offsets[b * block]);
-    const std::size_t end_slot = std::size_t(offsets[std::min(n, upto * block)]);
-    window = std::max(window, end_slot - first_slot);
-  }
-  return window;
-}
-
-namespace {
 
 /// The share of a single run's candidates that may be far records (j_side_layout.hpp).
 constexpr std::size_t kFarPerCent = 1;
@@ -75,18 +61,32 @@ FirstReaders flag_far_records(std::vector<char>& far, const ContactCandidates& c
     beyond += count[limit--];
   far.assign(candidates, 0);
   for (std::size_t t = 0; t < candidates; ++t) far[t] = reach[t] > limit;
-  FirstReaders first_reader(blocks + 1);
-  for (std::size_t q = 0; q <= blocks; ++q) first_reader[q] = q;
-  for (std::size_t b = 0; b < blocks; ++b) {
-    std::size_t last = b + 1;  // a block always reads its own beads
-    for (std::size_t t = groups[b]; t < std::min(groups[b + 1], candidates); ++t)
-      if (!far[t]) last = std::max(last, std::size_t(lanes.j[t]) / block + 1);
-    for (std::size_t q = b; q < last; ++q) first_reader[q] = std::min(first_reader[q], b);
-  }
-  return first_reader;
+  return first_readers_except(c, groups, block, far);
 }
 
 }  // namespace
+
+FirstReaders first_readers(const ContactCandidates& c, const std::vector<std::size_t>& groups,
+                           std::size_t block) {
+  return first_readers_except(c, groups, block, {});
+}
+
+std::size_t live_record_window(const std::vector<Index>& offsets, const FirstReaders& first_reader,
+                               std::size_t n, std::size_t block) {
+  const std::size_t blocks = (n + block - 1) / block;
+  // reach[b]: one past the highest block whose lowest reader is b.
+  std::vector<std::size_t> reach(blocks, 0);
+  for (std::size_t q = 0; q < blocks; ++q)
+    reach[first_reader[q]] = std::max(reach[first_reader[q]], q + 1);
+  std::size_t upto = 0, window = 0;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    upto = std::max({upto, reach[b], b + 1});
+    const std::size_t first_slot = std::size_t(offsets[b * block]);
+    const std::size_t end_slot = std::size_t(offsets[std::min(n, upto * block)]);
+    window = std::max(window, end_slot - first_slot);
+  }
+  return window;
+}
 
 void lay_out_j_side(JSideLayout& out, const ContactCandidates& c, const FirstReaders& first_reader,
                     std::size_t n, std::size_t block, const std::vector<std::size_t>& split,
@@ -134,7 +134,6 @@ void lay_out_j_side(JSideLayout& out, const ContactCandidates& c, const FirstRea
     out.ring_size = 0;
     out.ring_base.assign(runs, 0);
     out.shift.clear();
-    out.far_first.clear();
     std::copy(lanes.j_slot.begin(), lanes.j_slot.end(), out.record.begin());
     out.records = padded;
     return;
@@ -158,10 +157,6 @@ void lay_out_j_side(JSideLayout& out, const ContactCandidates& c, const FirstRea
     std::vector<std::size_t> next(out.far_first.begin(), out.far_first.end() - 1);
     for (std::size_t t = 0; t < candidates; ++t)
       if (far[t]) out.far_slot[next[std::size_t(lanes.j[t]) / block]++] = lanes.j_slot[t];
-    // In slot order within a block, as the update reads them.
-    for (std::size_t q = 0; q < blocks; ++q)
-      std::sort(out.far_slot.begin() + std::ptrdiff_t(out.far_first[q]),
-                out.far_slot.begin() + std::ptrdiff_t(out.far_first[q + 1]));
   }
   for (std::size_t t = 0; t < padded; ++t) {
     const Index slot = lanes.j_slot[t];
