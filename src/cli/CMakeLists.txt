@@ -4,7 +4,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GS_DEFAULT_SCEN
 configure_file(embedded_defaults.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/cli/embedded_defaults.hpp @ONLY)
 
 add_executable(grainsweep main.cpp option_checks.cpp stop_signals.cpp scene_command.cpp bench_command.cpp bench_kernel.cpp
-  bench_cores.cpp
+  bench_cores.cpp bench_memory.cpp
   import_command.cpp version.cpp)
 target_include_directories(grainsweep PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(grainsweep PRIVATE grainsweep_io grainsweep_protocols grainsweep_analysis

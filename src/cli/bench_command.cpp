@@ -3,6 +3,7 @@
 #include "cli/accuracy_command.hpp"
 #include "cli/bench_cores.hpp"
 #include "cli/bench_kernel.hpp"
+#include "cli/bench_memory.hpp"
 #include "cli/pipeline_unavailable.hpp"
 #include "cli/subcommand.hpp"
 
@@ -22,6 +23,7 @@
 #include "dem/build/tile.hpp"
 #include "dem/neighbor/spatial_order.hpp"
 #include "dem/observe/observables.hpp"
+#include "dem/observe/pass_footprint.hpp"
 #include "dem/simd/simd_level.hpp"
 #include "dem/stepper.hpp"
 #include "io/csv_writer.hpp"
@@ -256,6 +258,15 @@ int run_bench(const RunOptions& o) {
       "  result rings per run: j sides %zu (%zu far records copied in), i sides %s records (of "
       "%zu candidates)\n",
       j_layout.ring_size, j_layout.far_records(), i_rings.c_str(), stepper.candidates().size());
+  // Compared with the caches (`bench memory`): past the last level's share, every step fetches
+  // it again from memory.
+  const dem::PassFootprint footprint = dem::pass_footprint(stepper);
+  std::printf(
+      "  force pass data: %.2f MB, %.0f B per bead (bead records %.2f MB, thin-list arrays %.2f "
+      "MB, result records %.2f MB)\n",
+      1e-6 * double(footprint.total()), double(footprint.total()) / n,
+      1e-6 * double(footprint.beads), 1e-6 * double(footprint.candidates),
+      1e-6 * double(footprint.results));
   std::printf(
       "  result lay-outs %lld, halo plans %lld, %.1f %% of the wall time; taken again from the "
       "recent runs' %lld lay-outs, %lld halo histories\n",
@@ -369,27 +380,32 @@ void add_bench_command(CLI::App& app) {
 
   add_bench_kernel_command(*bench);
   add_bench_cores_command(*bench);
+  add_bench_memory_command(*bench);
 
   struct TileOptions {
     std::string scene = "data/bench/packed_4100.json", out;
     int copies = 4;
+    int copies_z = 0;  // 0: as many as in x
   };
   auto [tile, t] = add_subcommand<TileOptions>(
       *bench, "tile",
       "Write copies x copies images of a packed scene side by side in x and z (same height, "
       "copies^2 times the beads), for the cost's growth with the bead count");
   tile->add_option("--scene", t->scene, "Scene JSON")->capture_default_str()->check(input_file());
-  tile->add_option("copies", t->copies, "Copies per side")
+  tile->add_option("copies", t->copies, "Copies per side (in x, and in z unless --copies-z)")
       ->required()
+      ->check(integer_in(1, 1000, "a copy count"));
+  tile->add_option("--copies-z", t->copies_z,
+                   "Copies in z, for bead counts between the squares (default: as in x)")
       ->check(integer_in(1, 1000, "a copy count"));
   tile->add_option("--out,-o", t->out, "Output scene JSON")->required()->check(output_file());
   tile->callback([t] {
     const io::Scene in = io::load_scene(t->scene);
-    const dem::DemState s = dem::tiled(in.state, t->copies);
-    io::write_json_file(
-        t->out, io::scene_json(s, in.steps, in.threads,
-                               msg(in.description, "; tiled ", t->copies, " x ", t->copies, " (",
-                                   s.particles.size(), " beads)")));
+    const int copies_z = t->copies_z > 0 ? t->copies_z : t->copies;
+    const dem::DemState s = dem::tiled(in.state, t->copies, copies_z);
+    io::write_json_file(t->out, io::scene_json(s, in.steps, in.threads,
+                                               msg(in.description, "; tiled ", t->copies, " x ",
+                                                   copies_z, " (", s.particles.size(), " beads)")));
     std::printf("wrote %s: %zu beads in a %.4g x %.4g m cell\n", t->out.c_str(), s.particles.size(),
                 s.box.lx(), s.box.lz());
   });

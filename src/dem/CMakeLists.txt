@@ -13,6 +13,7 @@ add_library(grainsweep_dem STATIC
   neighbor/spatial_order.cpp
   observe/contact_report.cpp
   observe/observables.cpp
+  observe/pass_footprint.cpp
   simd/pair_kernel_avx512.cpp
   simd/simd_level.cpp
   simd/wall_kernel_avx512.cpp

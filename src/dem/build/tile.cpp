@@ -20,8 +20,10 @@ bool carries_history(const DemState& s) {
 
 }  // namespace
 
-DemState tiled(const DemState& state, int copies) {
-  if (copies < 1) throw InputError(msg("tiling needs at least 1 copy per side, not ", copies));
+DemState tiled(const DemState& state, int copies_x, int copies_z) {
+  if (copies_x < 1 || copies_z < 1)
+    throw InputError(
+        msg("tiling needs at least 1 copy per side, not ", copies_x, " x ", copies_z, " copies"));
   if (carries_history(state))
     throw InputError(
         "the state carries tangential contact histories, which tiling cannot copy: tile a "
@@ -35,13 +37,13 @@ DemState tiled(const DemState& state, int copies) {
   out.time = state.time;
   out.step = state.step;
   const Real lx = state.box.lx(), lz = state.box.lz();
-  out.box = PeriodicBox(copies * lx, copies * lz);
+  out.box = PeriodicBox(copies_x * lx, copies_z * lz);
   const Particles& p = state.particles;
   Particles& q = out.particles;
   const std::int64_t max_id = p.size() == 0 ? 0 : *std::max_element(p.id.begin(), p.id.end()) + 1;
   std::int64_t image = 0;
-  for (int a = 0; a < copies; ++a)
-    for (int b = 0; b < copies; ++b, ++image) {
+  for (int a = 0; a < copies_x; ++a)
+    for (int b = 0; b < copies_z; ++b, ++image) {
       // Unwrapped positions, shifted into the new box: the copies must tile it without gaps.
       const Vec3 shift(a * lx, 0, b * lz);
       for (std::size_t k = 0; k < p.size(); ++k) {

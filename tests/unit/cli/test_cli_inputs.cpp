@@ -236,6 +236,33 @@ TEST_F(CliInputs, BenchCoresTimesACacheLineBetweenTwoCpus) {
   expect_refused({"bench", "cores", "--cpus", "0,1000"}, {"--cpus", "CPU 1000", "expected one of"});
 }
 
+TEST_F(CliInputs, BenchMemoryTimesStreamingAgainstTheFootprint) {
+  const Outcome o = run_cli({"bench", "memory", "--sizes", "0.25,64", "--repeats", "1"}, dir_);
+  ASSERT_EQ(o.status, 0) << o.output;
+  const std::size_t at = o.output.find("gb_per_s=");
+  ASSERT_NE(at, std::string::npos) << o.output;
+  const std::string rates = o.output.substr(at + 9);
+  const double small = std::stod(rates), large = std::stod(rates.substr(rates.find(',') + 1));
+  // Any core streams more than 0.1 GB/s; what fits its caches streams no slower than memory,
+  // with room for a host that slows down between the two timings.
+  EXPECT_GT(small, 0.1) << o.output;
+  EXPECT_GT(large, 0.1) << o.output;
+  EXPECT_LT(large, 1.5 * small) << o.output;
+  EXPECT_NE(o.output.find("footprint_mb=0.25,64 "), std::string::npos) << o.output;
+  expect_refused({"bench", "memory", "--sizes", "4,2"}, {"--sizes", "increasing order"});
+}
+
+TEST_F(CliInputs, BenchTileWritesCopiesInXAndZ) {
+  const std::string scene = std::string(GS_SOURCE_DIR) + "/data/bench/packed_4100.json";
+  const Outcome o = run_cli(
+      {"bench", "tile", "3", "--copies-z", "2", "--scene", scene, "-o", dir_ + "/t.json"}, dir_);
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find("24600 beads in a 0.03 x 0.02 m cell"), std::string::npos) << o.output;
+  expect_refused(
+      {"bench", "tile", "2", "--copies-z", "0", "--scene", scene, "-o", dir_ + "/u.json"},
+      {"--copies-z"});
+}
+
 TEST_F(CliInputs, BenchRunComparesTheHaloWithTheRunsReadingEachOther) {
   const std::string scene = std::string(GS_SOURCE_DIR) + "/data/bench/packed_4100.json";
   const Outcome o = run_cli({"bench", "run", "--scene", scene, "--steps", "150", "--warmup", "0",
