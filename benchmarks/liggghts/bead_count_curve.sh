@@ -64,9 +64,9 @@ for ((i = 1; i <= rounds; i++)); do
     for t in "${threads[@]}"; do
       a=$(run_gs "$t")
       runs[$tile,$t]+="$a "
-      pass_mb[$tile]=$(sed -n 's/^ *force pass data: \([0-9.]*\) MB.*/\1/p' "$work/gs_${t}_full.out")
+      pass_mb[$tile,$t]=$(sed -n 's/^ *force pass data: \([0-9.]*\) MB.*/\1/p' "$work/gs_${t}_full.out")
       printf '%-6s %6s %8s %8s %7s %10s %16s\n' "$i" "$tile" "${beads[$tile]}" "$steps" "$t" \
-        "${pass_mb[$tile]}" "$a"
+        "${pass_mb[$tile,$t]}" "$a"
     done
   done
 done
@@ -81,9 +81,9 @@ for t in "${threads[@]}"; do
   for tile in "${tiles[@]}"; do
     m=$(median ${runs[$tile,$t]})
     r=$(awk -v m="$m" -v f="$first" 'BEGIN { printf "%.3f", m / f }')
-    printf '%6s %8s %10s %7s %16s %9s %7s\n' "$tile" "${beads[$tile]}" "${pass_mb[$tile]}" "$t" \
+    printf '%6s %8s %10s %7s %16s %9s %7s\n' "$tile" "${beads[$tile]}" "${pass_mb[$tile,$t]}" "$t" \
       "$m" "$r" "$(spread ${runs[$tile,$t]})"
-    b_list+=("${beads[$tile]}") m_list+=("${pass_mb[$tile]}") s_list+=("$m") r_list+=("$r")
+    b_list+=("${beads[$tile]}") m_list+=("${pass_mb[$tile,$t]}") s_list+=("$m") r_list+=("$r")
   done
   if [[ $t == "${threads[0]}" ]]; then
     last="beads=$(join "${b_list[@]}") pass_mb=$(join "${m_list[@]}") speed=$(join "${s_list[@]}")"
