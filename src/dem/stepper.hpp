@@ -110,6 +110,7 @@ class Stepper {
   /// kinds of pair (CandidateLanes::coded, where it has few; on by default). Results do not
   /// depend on it; off, for benchmarks, it reads them per candidate.
   void set_pair_tables(bool on) { pair_tables_ = on; }
+  bool pair_tables() const { return pair_tables_; }
   /// Whether a force pass of several thread runs exchanges ghost records and evaluates the
   /// candidates across runs twice (halo_plan.hpp): by default where measured faster
   /// (halo_choice.hpp). Results do not depend on it.

@@ -17,7 +17,8 @@ PassFootprint pass_footprint(const Stepper& stepper) {
   const bool friction = make_contact_constants(s.material).friction > 0;
   PassFootprint f;
   f.beads = beads * (sizeof(PairBead) + sizeof(FloatRow) + 2 * sizeof(Index));
-  const std::size_t constants = lanes.coded ? sizeof(std::uint8_t) : 4 * sizeof(Real);
+  const bool coded = lanes.coded && stepper.pair_tables();
+  const std::size_t constants = coded ? sizeof(std::uint8_t) : 4 * sizeof(Real);
   f.candidates =
       padded * (2 * sizeof(Index) + 2 * sizeof(std::int8_t) + constants +
                 (friction ? 3 * sizeof(Real) : 0) + sizeof(ContactStatus) + sizeof(Index));

@@ -15,4 +15,5 @@ grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_tile.cpp
   test_wall_kernel.cpp
   test_observables.cpp
+  test_pass_footprint.cpp
 )
