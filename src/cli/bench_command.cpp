@@ -389,8 +389,8 @@ void add_bench_command(CLI::App& app) {
   };
   auto [tile, t] = add_subcommand<TileOptions>(
       *bench, "tile",
-      "Write copies x copies images of a packed scene side by side in x and z (same height, "
-      "copies^2 times the beads), for the cost's growth with the bead count");
+      "Write copies x copies (or copies x --copies-z) images of a packed scene side by side in x "
+      "and z (same height, that many times the beads), for the cost's growth with the bead count");
   tile->add_option("--scene", t->scene, "Scene JSON")->capture_default_str()->check(input_file());
   tile->add_option("copies", t->copies, "Copies per side (in x, and in z unless --copies-z)")
       ->required()

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "dem/integrate/row.hpp"
-#include "dem/material.hpp"
 #include "dem/stepper.hpp"
 
 namespace gs::dem {
@@ -14,7 +13,7 @@ PassFootprint pass_footprint(const Stepper& stepper) {
   const JSideLayout& j = stepper.j_side_layout();
   const ISideLayout& i = stepper.i_side_layout();
   const std::size_t beads = s.particles.size(), padded = lanes.padded_size();
-  const bool friction = make_contact_constants(s.material).friction > 0;
+  const bool friction = s.material.friction > 0;  // as select_model compiles the history in
   PassFootprint f;
   f.beads = beads * (sizeof(PairBead) + sizeof(FloatRow) + 2 * sizeof(Index));
   const bool coded = lanes.coded && stepper.pair_tables();
