@@ -201,6 +201,7 @@ int run_bench(const RunOptions& o) {
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
+  const std::int64_t measures0 = stepper.timers().displacement_measures;
   const std::int64_t halo_passes0 = stepper.timers().halo_passes,
                      multi_run_passes0 = stepper.timers().multi_run_passes;
   const std::uint64_t team_runs0 = stepper.run_team().runs(),
@@ -227,10 +228,12 @@ int run_bench(const RunOptions& o) {
               static_cast<long long>(o.steps), seconds);
   std::printf(
       "  contacts per bead %.3f (bead-bead %.3f, coordination %.3f), neighbour pairs per "
-      "bead %.3f, rebuilds per 1000 steps %.2f (thin list %.2f)\n",
+      "bead %.3f, rebuilds per 1000 steps %.2f (thin list %.2f; displacements measured "
+      "%.2f)\n",
       contacts / n, double(c.pair_contacts) / n, c.coordination(), double(s.pairs.size()) / n,
       1000.0 * double(s.rebuild_count - rebuilds0) / o.steps,
-      1000.0 * double(stepper.timers().candidate_rebuilds - thin_rebuilds0) / o.steps);
+      1000.0 * double(stepper.timers().candidate_rebuilds - thin_rebuilds0) / o.steps,
+      1000.0 * double(stepper.timers().displacement_measures - measures0) / o.steps);
   // The pair kernel and the bead updates run block by block in one pass; their split is the
   // threads' summed time in the kernel over that in the pass's runs.
   const double pair_share =

@@ -79,21 +79,22 @@ void gather_wall_contacts(WallBatch& out, const PairBead* beads, std::size_t beg
   out.count = m;
 }
 
-/// A bound on the largest squared displacement of a block's beads since the thin list's build,
-/// measured from a single-precision copy of the positions then (16 bytes a bead to stream instead
-/// of 32 for a double copy; the rounding is accounted for in Stepper::rebuild_candidates). The
-/// largest square of each axis is kept apart and the three are summed once per block: their sum
-/// bounds every bead's |d|^2, and the bead pass pays one vector maximum per bead instead of a
-/// horizontal sum. The bound only decides when the thin list is rebuilt, which changes no bit.
-struct DisplacementMax {
-  Row axis_sq{};  ///< entries 0-2: max d_x^2, d_y^2, d_z^2 [m^2]; entry 3 unused
-  [[gnu::always_inline]] void add(Row x, FloatRow x_candidates) {
-    const Row d = x - __builtin_convertvector(x_candidates, Row);
+/// A bound on the largest length of a block's vectors d (the beads' steps, or their displacements
+/// since the thin list's build): the largest square of each axis is kept apart and the three are
+/// summed once per block. Their sum bounds every |d|^2, and a bead pays one vector maximum
+/// instead of a horizontal sum. Entry 3 of d is ignored.
+struct LengthMax {
+  Row axis_sq{};  ///< entries 0-2: max d_x^2, d_y^2, d_z^2 [m^2]
+  [[gnu::always_inline]] void add(Row d) {
     const Row sq = d * d;
     axis_sq = sq > axis_sq ? sq : axis_sq;
   }
-  Real candidates() const { return (axis_sq[0] + axis_sq[1]) + axis_sq[2]; }
+  Real bound_sq() const { return (axis_sq[0] + axis_sq[1]) + axis_sq[2]; }
 };
+
+/// The rounding of the displacement bound's own arithmetic (a sum, a product and a square root
+/// per step, each within 2^-53 of exact), widened a thousandfold.
+constexpr Real kBoundRounding = 1e-12;
 
 /// A result record's two rows: lo = (force, torque.x), hi = (torque.y, torque.z, 0, 0).
 [[gnu::always_inline]] inline void load_side(const SideResult& r, Row& lo, Row& hi) {
@@ -201,6 +202,7 @@ void Stepper::prepare() {
     block_wall_contacts_[w].assign(blocks, 0);
   }
   block_max_candidate_displacement_sq_.assign(blocks, 0);
+  block_max_step_sq_.assign(blocks, 0);
   for (int w = 0; w < 2; ++w) {
     block_wall_held_[w].assign(blocks, 0);
     for (std::size_t k = 0; k < n; ++k)
@@ -273,6 +275,7 @@ void Stepper::rebuild_candidates() {
   }
   candidate_rounding_ = std::sqrt(rounding_sq);
   candidate_list_offset_ = std::sqrt(list_offset_sq);
+  displacement_bound_ = 0;
   // Until the next build every bead stays within half the contact margin of where it is now
   // (run_model rebuilds first); the whole margin leaves the other half for rounding.
   const Real cover = state_.settings.contact_margin();
@@ -287,6 +290,23 @@ void Stepper::rebuild_candidates() {
   first_reader_ = first_readers(candidates_, block_groups_, kBeadBlock);
   layout_current_ = false;
   ++timers_.candidate_rebuilds;
+}
+
+Real Stepper::measured_displacement() {
+  const FloatRow* const at_candidates = position_at_candidates_.data();
+  for_each_block(
+      state_.particles.size(), team_, measure_schedule_,
+      [&](std::size_t b, std::size_t begin, std::size_t end) {
+        LengthMax d;
+        for (std::size_t k = begin; k < end; ++k)
+          d.add(load_row(pair_beads_[k].position) - __builtin_convertvector(at_candidates[k], Row));
+        block_max_candidate_displacement_sq_[b] = d.bound_sq();
+      });
+  ++timers_.displacement_measures;
+  return std::sqrt(*std::max_element(block_max_candidate_displacement_sq_.begin(),
+                                     block_max_candidate_displacement_sq_.end())) *
+             (1 + kBoundRounding) +
+         candidate_rounding_;
 }
 
 bool Stepper::moved_beyond_list(Real distance) const {
@@ -359,11 +379,7 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
   const std::size_t n = p.size();
   const Real dt = s.settings.dt;
   const Real half_skin = 0.5 * s.settings.skin, half_margin = 0.5 * s.settings.contact_margin();
-  // Before a drift every bead is within half_margin of its position at the thin list's build
-  // (else the list is rebuilt), so `moved` below exceeds step_check whenever a bead's step
-  // exceeds step_limit.
   const Real step_limit = step_length_limit(pair_beads_.data(), n, s.settings.overlap_limit);
-  const Real step_check = step_limit - half_margin;
   std::int64_t done = 0;
   // The first half of step n+1 (kick and drift) only reads bead k's own force, so the bead pass
   // of step n does it while bead k is in cache; `drifted` says it has. The results are the same
@@ -376,32 +392,44 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
       ScopedTimer timer(timing_, timers_.integrate);
       for_each_block(n, team_, drift_schedule_,
                      [&](std::size_t b, std::size_t begin, std::size_t end) {
-                       DisplacementMax max;
+                       LengthMax step;
                        // The same row operations as the bead pass's drift, so that a run split in
                        // two gives the bits of one run.
                        for (std::size_t k = begin; k < end; ++k) {
                          PairBead& bead = pair_beads_[k];
                          Row x = load_row(bead.position), v = load_row(bead.velocity),
                              w = load_row(bead.angular_velocity);
+                         const Row x_before = x;
                          half_kick_and_drift(x, v, w, row(p.force[k]), row(p.torque[k]), dt);
                          store_row(bead.position, x);
                          store_row(bead.velocity, v);
                          store_row(bead.angular_velocity, w);
-                         max.add(x, position_at_candidates_[k]);
+                         step.add(x - x_before);
                        }
-                       block_max_candidate_displacement_sq_[b] = max.candidates();
+                       block_max_step_sq_[b] = step.bound_sq();
                      });
     }
-    const Real moved = std::sqrt(*std::max_element(block_max_candidate_displacement_sq_.begin(),
-                                                   block_max_candidate_displacement_sq_.end())) +
-                       candidate_rounding_;
-    // Checked before a list build, which would have to place such a bead in its grid.
-    if (moved > step_check)
+    const Real step =
+        std::sqrt(*std::max_element(block_max_step_sq_.begin(), block_max_step_sq_.end())) *
+        (1 + kBoundRounding);
+    // Checked before a list build, which would have to place such a bead in its grid. `step` is
+    // within the rounding of a position (far below half the limit) of the longest dt |v|.
+    if (step > 0.5 * step_limit)
       if (const auto k = bead_stepping_beyond(pair_beads_.data(), n, dt, step_limit)) {
         store_pair_history();
         store_bead_state();
         raise_step_length_error(*k, step_limit);
       }
+    // No bead has moved further from its position at the candidates' build than the steps
+    // since then summed (the triangle inequality). While that sum stays below what a rebuild
+    // needs, the step reads no copy of those positions; past it, the displacement is measured
+    // from them and the sum starts again there. Either decides only when the candidates are
+    // rebuilt, which changes no bit.
+    displacement_bound_ = (displacement_bound_ + step) * (1 + kBoundRounding);
+    if (displacement_bound_ + candidate_list_offset_ > half_skin ||
+        displacement_bound_ > half_margin)
+      displacement_bound_ = measured_displacement();
+    const Real moved = displacement_bound_;
     // The bound decides when to look; the exact displacement since the list's build decides
     // the rebuild. That depends on the state alone (not on when the thin list was last built,
     // which a run boundary changes), so a run split in two, or resumed from a checkpoint,
@@ -617,7 +645,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     Vec3 wall_force[2] = {Vec3::Zero(), Vec3::Zero()};
     Index wall_contacts[2] = {0, 0};
     bool wall_held[2] = {false, false};
-    DisplacementMax max;
+    LengthMax step;
     // The block's i-side records below its own lane groups are where the kernel below put them.
     const Index own_groups = Index(block_groups_[b]);
     const Records i_lower = i_lower_records(b), i_own = i_records(b);
@@ -626,7 +654,6 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
     const Index* const first_of = cand.first_of.data();
     const Index* const as_j_start = cand.as_j_start.data();
     PairBead* const beads = pair_beads_.data();
-    const FloatRow* const at_candidates = position_at_candidates_.data();
     const Real wall_y[2] = {s.walls[bottom].y, s.walls[top].y};
     const Real air_damping = c.air_damping;
     const bool kick = second_half_kick, recorded = record, heavy = gravity;
@@ -727,14 +754,15 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
       }
       // A faulty bead keeps the state its fault was found in, for the error report.
       if (drift && !bead_fault) {
+        const Row x_before = x;
         half_kick_and_drift(x, v, w, f, t, dt);
-        max.add(x, at_candidates[k]);
+        step.add(x - x_before);
       }
       store_row(bead.position, x);
       store_row(bead.velocity, v);
       store_row(bead.angular_velocity, w);
     }
-    if (drift) block_max_candidate_displacement_sq_[b] = max.candidates();
+    if (drift) block_max_step_sq_[b] = step.bound_sq();
     for (int side = 0; side < 2; ++side) {
       block_wall_force_[side][b] = wall_force[side];
       block_wall_contacts_[side][b] = wall_contacts[side];

@@ -38,6 +38,9 @@ struct StepperTimers {
   /// Force passes of several thread runs, and those of them with the halo.
   std::int64_t multi_run_passes = 0, halo_passes = 0;
   std::int64_t candidate_rebuilds = 0;
+  /// Passes that measured the displacements since the candidates' build (when the steps summed
+  /// since then reached a rebuild's threshold).
+  std::int64_t displacement_measures = 0;
   /// Lay-outs of the result records and halo plans (after a thin-list build or a change of the
   /// runs), and their wall time [s]; lay-outs taken again from the stepper's cache of recent
   /// runs, and halo plans whose histories were taken again from the thin list.
@@ -146,6 +149,8 @@ class Stepper {
   /// Bead k drifted further than `limit` [m] in this step.
   [[noreturn]] void raise_step_length_error(std::size_t k, Real limit) const;
   /// Whether a bead is more than `distance` [m] from its position at the Verlet list's build.
+  // max |x - x at candidates_' build| over the beads, measured (a pass over the beads) [m]
+  Real measured_displacement();
   bool moved_beyond_list(Real distance) const;
 
   DemState& state_;
@@ -157,7 +162,7 @@ class Stepper {
   RunTeam team_;
   // Which thread takes which blocks, one schedule per parallel pass (block_schedule.hpp), and one
   // for the force pass with the halo.
-  BlockSchedule drift_schedule_, force_schedule_, halo_schedule_;
+  BlockSchedule drift_schedule_, force_schedule_, halo_schedule_, measure_schedule_;
   /// Per bead block b: its candidates' lane groups start at block_groups_[b] (size blocks + 1).
   std::vector<std::size_t> block_groups_;
   /// Per bead block q: the lowest block whose candidates read q's beads (q itself if none below).
@@ -212,10 +217,12 @@ class Stepper {
   // The beads' positions, velocities and spins during a run (the pair pass reads them here, see
   // pair_kernel.hpp); state_.particles has them at every return, list build and error.
   std::vector<PairBead> pair_beads_;
-  // Positions when candidates_ was built, rounded to float (fourth entry 0).
+  // Positions when candidates_ was built, rounded to float (fourth entry 0): read only when
+  // displacement_bound_ reaches a rebuild's threshold.
   std::vector<FloatRow> position_at_candidates_;
   Real candidate_rounding_ = 0;     // max |x - float(x)| over those positions [m]
   Real candidate_list_offset_ = 0;  // max distance from them to state_.position_at_build [m]
+  Real displacement_bound_ = 0;     // >= max |x - x at candidates_' build| over the beads [m]
   std::vector<ContactCoefficients> wall_coefficients_;  // per bead
   // The state's BeadLoads as rows for the bead pass (sized per bead only when it has loads):
   // the external force, and a bit mask keeping the force components that are not held at zero.
@@ -226,7 +233,7 @@ class Stepper {
   // Per-block partial results, reduced in block order (deterministic for any thread count).
   std::vector<Vec3> block_wall_force_[2];
   std::vector<Index> block_wall_contacts_[2];
-  std::vector<Real> block_max_candidate_displacement_sq_;
+  std::vector<Real> block_max_candidate_displacement_sq_, block_max_step_sq_;
   // Per block, the lowest bead bottom and highest bead top at the thin list's build, widened
   // by more than a bead moves before the next build: a block whose range lies between the walls
   // touches neither until then, and its bead updates skip the wall terms.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "dem/integrate/row.hpp"
 #include "dem/stepper.hpp"
 
 namespace gs::dem {
@@ -15,7 +14,7 @@ PassFootprint pass_footprint(const Stepper& stepper) {
   const std::size_t beads = s.particles.size(), padded = lanes.padded_size();
   const bool friction = s.material.friction > 0;  // as select_model compiles the history in
   PassFootprint f;
-  f.beads = beads * (sizeof(PairBead) + sizeof(FloatRow) + 2 * sizeof(Index));
+  f.beads = beads * (sizeof(PairBead) + 2 * sizeof(Index));
   const bool coded = lanes.coded && stepper.pair_tables();
   const std::size_t constants = coded ? sizeof(std::uint8_t) : 4 * sizeof(Real);
   f.candidates =

@@ -11,8 +11,9 @@ namespace gs::dem {
 class Stepper;
 
 struct PassFootprint {
-  /// Per bead: its pass record (PairBead), its position at the thin list's build (the skin
-  /// check) and the two offsets of its candidates (as i and as j).
+  /// Per bead: its pass record (PairBead) and the two offsets of its candidates (as i and as j).
+  /// Its position at the candidates' build is read only on the steps that measure displacements
+  /// (StepperTimers::displacement_measures), and is not counted.
   std::size_t beads = 0;
   /// Per candidate, the arrays the pair pass streams: i, j, image, constants (a code or four
   /// doubles), tangential history (with friction), status and where its j-side result goes.

@@ -16,4 +16,5 @@ grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_wall_kernel.cpp
   test_observables.cpp
   test_pass_footprint.cpp
+  test_thin_list_rebuilds.cpp
 )

@@ -22,9 +22,9 @@ TEST(PassFootprint, CountsTheRecordsOfBeadsAndCandidates) {
   ASSERT_GT(padded, 0u);
   ASSERT_TRUE(stepper.candidates().lanes.coded) << "two radii of one material: a pair table";
   const PassFootprint f = pass_footprint(stepper);
-  // A bead: its 96-byte pass record, its float position at the list's build (16 bytes) and two
-  // 4-byte candidate offsets.
-  EXPECT_EQ(f.beads, n * (96 + 16 + 8));
+  // A bead: its 96-byte pass record and two 4-byte candidate offsets (its float position at the
+  // candidates' build is read only on the steps that measure the displacements).
+  EXPECT_EQ(f.beads, n * (96 + 8));
   // A candidate with friction and a pair code: i, j and its j-side record (4 bytes each), two
   // image bytes, the code, three doubles of history and a status byte.
   EXPECT_EQ(f.candidates, padded * (12 + 2 + 1 + 24 + 1));
