@@ -427,26 +427,26 @@ std::int64_t Stepper::run_model(std::int64_t steps, const std::atomic<bool>* sto
     // rebuilt, which changes no bit.
     displacement_bound_ = (displacement_bound_ + step) * (1 + kBoundRounding);
     if (displacement_bound_ + candidate_list_offset_ > half_skin ||
-        displacement_bound_ > half_margin)
-      displacement_bound_ = measured_displacement();
-    const Real moved = displacement_bound_;
-    // The bound decides when to look; the exact displacement since the list's build decides
-    // the rebuild. That depends on the state alone (not on when the thin list was last built,
-    // which a run boundary changes), so a run split in two, or resumed from a checkpoint,
-    // rebuilds at the same steps as one run: a rebuild wraps beads into the box, which changes
-    // the rounding of their pair geometry.
-    if (moved + candidate_list_offset_ > half_skin && moved_beyond_list(half_skin)) {
-      ScopedTimer timer(timing_, timers_.neighbor);
-      store_pair_history();
-      store_bead_state();
-      build_neighbor_list(s);  // wraps x and z into the box: the records follow
-      refresh_pair_beads();
-      rebuild_candidates();
-    } else if (moved > half_margin) {
-      ScopedTimer timer(timing_, timers_.neighbor);
-      store_pair_history();
-      store_bead_state();
-      rebuild_candidates();
+        displacement_bound_ > half_margin) {
+      const Real moved = displacement_bound_ = measured_displacement();
+      // The bound decides when to look; the exact displacement since the list's build decides
+      // the rebuild. That depends on the state alone (not on when the thin list was last built,
+      // which a run boundary changes), so a run split in two, or resumed from a checkpoint,
+      // rebuilds at the same steps as one run: a rebuild wraps beads into the box, which changes
+      // the rounding of their pair geometry.
+      if (moved + candidate_list_offset_ > half_skin && moved_beyond_list(half_skin)) {
+        ScopedTimer timer(timing_, timers_.neighbor);
+        store_pair_history();
+        store_bead_state();
+        build_neighbor_list(s);  // wraps x and z into the box: the records follow
+        refresh_pair_beads();
+        rebuild_candidates();
+      } else if (moved > half_margin) {
+        ScopedTimer timer(timing_, timers_.neighbor);
+        store_pair_history();
+        store_bead_state();
+        rebuild_candidates();
+      }
     }
     // A stop request seen here ends the run after this step; one seen later waits a step. A
     // step an observer samples ends as a run's last step would (no drift folded in), so that

@@ -148,9 +148,9 @@ class Stepper {
   void raise_numerical_error() const;
   /// Bead k drifted further than `limit` [m] in this step.
   [[noreturn]] void raise_step_length_error(std::size_t k, Real limit) const;
-  /// Whether a bead is more than `distance` [m] from its position at the Verlet list's build.
-  // max |x - x at candidates_' build| over the beads, measured (a pass over the beads) [m]
+  /// max |x - x at candidates_' build| over the beads, measured (a pass over the beads) [m].
   Real measured_displacement();
+  /// Whether a bead is more than `distance` [m] from its position at the Verlet list's build.
   bool moved_beyond_list(Real distance) const;
 
   DemState& state_;
