@@ -117,7 +117,6 @@ struct RunOptions {
   bool result_rings = true;
   bool pair_tables = true;
   std::string halo = "measured";
-  std::string stream_prefetch = "measured";
   std::string pass_times;  // CSV of every timed force pass; empty: none
 };
 
@@ -133,7 +132,7 @@ double quantile(std::vector<double> v, double q) {
 /// between the runs that lags as runs ending far apart.
 void write_pass_times(const std::string& path, const std::vector<dem::ForcePassTime>& trace,
                       int threads) {
-  std::vector<std::string> columns = {"pass", "pass_s", "laid_out", "halo", "streamed"};
+  std::vector<std::string> columns = {"pass", "pass_s", "laid_out", "halo"};
   for (int r = 0; r < threads; ++r) {
     columns.push_back("run" + std::to_string(r) + "_start_s");
     columns.push_back("run" + std::to_string(r) + "_end_s");
@@ -148,7 +147,7 @@ void write_pass_times(const std::string& path, const std::vector<dem::ForcePassT
   for (std::size_t k = 0; k < trace.size(); ++k) {
     const dem::ForcePassTime& t = trace[k];
     std::vector<std::string> row = {std::to_string(k), cell(t.seconds), t.laid_out ? "1" : "0",
-                                    t.halo ? "1" : "0", t.streamed ? "1" : "0"};
+                                    t.halo ? "1" : "0"};
     for (int r = 0; r < threads; ++r) {
       const bool ran = std::size_t(r) < t.run_start.size();
       row.push_back(ran ? cell(t.run_start[std::size_t(r)]) : "");
@@ -180,13 +179,6 @@ void write_pass_times(const std::string& path, const std::vector<dem::ForcePassT
   std::printf("; every pass in %s\n", path.c_str());
 }
 
-dem::ChoiceMode choice_mode(const std::string& name) {
-  return name == "always"     ? dem::ChoiceMode::always
-         : name == "never"    ? dem::ChoiceMode::never
-         : name == "compared" ? dem::ChoiceMode::compared
-                              : dem::ChoiceMode::measured;
-}
-
 void apply_variant(dem::Material& m, const std::string& variant) {
   if (variant == "no-rolling") m.rolling_friction = 0;
   if (variant == "frictionless") m.friction = 0, m.rolling_friction = 0;
@@ -202,13 +194,14 @@ int run_bench(const RunOptions& o) {
   if (!o.simd.empty()) stepper.set_pair_kernel_isa(dem::parse_pair_kernel_isa(o.simd, "--simd"));
   stepper.set_result_rings(o.result_rings);
   stepper.set_pair_tables(o.pair_tables);
-  stepper.set_halo_mode(choice_mode(o.halo));
-  stepper.set_stream_prefetch_mode(choice_mode(o.stream_prefetch));
+  stepper.set_halo_mode(o.halo == "always"     ? dem::HaloMode::always
+                        : o.halo == "never"    ? dem::HaloMode::never
+                        : o.halo == "compared" ? dem::HaloMode::compared
+                                               : dem::HaloMode::measured);
   stepper.run(o.warmup);
   const std::int64_t rebuilds0 = s.rebuild_count;
   const std::int64_t thin_rebuilds0 = stepper.timers().candidate_rebuilds;
   const std::int64_t measures0 = stepper.timers().displacement_measures;
-  const std::int64_t streamed_passes0 = stepper.timers().streamed_passes;
   const std::int64_t halo_passes0 = stepper.timers().halo_passes,
                      multi_run_passes0 = stepper.timers().multi_run_passes;
   const std::uint64_t team_runs0 = stepper.run_team().runs(),
@@ -292,25 +285,14 @@ int run_bench(const RunOptions& o) {
         static_cast<long long>(t.multi_run_passes - multi_run_passes0), t.halo_entries,
         t.halo_ghosts, t.force_runs_thread > 0 ? 100 * t.halo_thread / t.force_runs_thread : 0.0,
         t.force_runs_thread > 0 ? 100 * t.ghost_thread / t.force_runs_thread : 0.0);
-    const dem::MeasuredChoice& choice = stepper.halo_choice();
+    const dem::HaloChoice& choice = stepper.halo_choice();
     if (o.halo == "compared" && choice.median_without() > 0)
       std::printf(
           "  halo compared in alternated stretches of %d passes: median pass %.2f us with, "
           "%.2f us without; halo_speedup=%.4f\n",
-          dem::MeasuredChoice::kStretch, 1e6 * choice.median_with(), 1e6 * choice.median_without(),
+          dem::HaloChoice::kStretch, 1e6 * choice.median_with(), 1e6 * choice.median_without(),
           choice.median_without() / choice.median_with());
   }
-  // Every step has one force pass, and a step an observer samples one more.
-  std::printf("  stream prefetch (%s): in %lld of %lld force passes\n", o.stream_prefetch.c_str(),
-              static_cast<long long>(t.streamed_passes - streamed_passes0),
-              static_cast<long long>(o.steps));
-  const dem::MeasuredChoice& streams = stepper.stream_choice();
-  if (o.stream_prefetch == "compared" && streams.median_without() > 0)
-    std::printf(
-        "  stream prefetch compared in alternated stretches of %d passes: median pass %.2f us "
-        "with, %.2f us without; stream_prefetch_speedup=%.4f\n",
-        dem::MeasuredChoice::kStretch, 1e6 * streams.median_with(), 1e6 * streams.median_without(),
-        streams.median_without() / streams.median_with());
   if (!o.pass_times.empty()) write_pass_times(o.pass_times, trace, o.threads);
   std::printf("  contact constants: %s\n", !o.pair_tables ? "per candidate (as asked)"
                                            : stepper.candidates().lanes.coded
@@ -384,13 +366,6 @@ void add_bench_command(CLI::App& app) {
   run->add_flag("!--constants-per-candidate", r->pair_tables,
                 "Read the contact constants per candidate instead of from the table of the "
                 "pair kinds (same bits; for comparing the two)");
-  run->add_option("--stream-prefetch", r->stream_prefetch,
-                  "Whether the pair pass prefetches the thin list's arrays ahead of it: measured "
-                  "(the default: whichever the stepper measures faster), always, never or "
-                  "compared (both, in alternated stretches throughout, with their median pass "
-                  "times); the same bits")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"measured", "always", "never", "compared"}));
   run->add_option("--halo", r->halo,
                   "With several threads: measured (the default: whichever the stepper measures "
                   "faster), always (ghost records and the candidates across runs evaluated "
@@ -401,8 +376,7 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::IsMember({"measured", "always", "never", "compared"}));
   run->add_option("--pass-times", r->pass_times,
                   "Write every timed force pass to this CSV: its wall time, whether its records "
-                  "were laid out anew, whether it used the halo, whether its pair pass prefetched "
-                  "the thin list's arrays, and each thread run's start and "
+                  "were laid out anew, whether it used the halo, and each thread run's start and "
                   "end from the pass's start [s]; a summary line says how they spread")
       ->check(output_file());
   run->callback([r] { run_bench(*r); });

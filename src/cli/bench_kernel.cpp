@@ -41,8 +41,8 @@ struct KernelCase {
 };
 
 template <class Model>
-KernelCase kernel_case(const char* name, dem::PairKernelIsa isa, bool streamed = false) {
-  return KernelCase{name, isa, dem::pair_pass_for<Model>(isa, false, streamed)};
+KernelCase kernel_case(const char* name, dem::PairKernelIsa isa) {
+  return KernelCase{name, isa, dem::pair_pass_for<Model>(isa)};
 }
 
 /// One block of `repetitions` passes of `k` over a copy of the frozen list [s per pass].
@@ -86,8 +86,6 @@ void run_kernel(const KernelOptions& o) {
     }
     cases.push_back(
         kernel_case<ContactModel<true, true, true>>("full (friction, rolling, damping)", isa));
-    cases.push_back(
-        kernel_case<ContactModel<true, true, true>>("full, streams prefetched", isa, true));
     cases.push_back(kernel_case<ContactModel<true, false, true>>("no rolling", isa));
     cases.push_back(kernel_case<ContactModel<true, true, false>>("no damping", isa));
     cases.push_back(

@@ -514,7 +514,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // +5 % at 1 thread. It is safe because a candidate never reads a bead below its block: once
   // the pair kernel has passed block b, nothing in the run reads b's beads again. Across runs,
   // either each run reads the others' beads as ghost records and evaluates again the candidates
-  // it shares with them (the halo, halo_plan.hpp, where measured faster: measured_choice.hpp), or
+  // it shares with them (the halo, halo_plan.hpp, where measured faster: halo_choice.hpp), or
   // the first blocks of a run whose beads earlier runs read (as j partners) wait for those runs'
   // kernels (the other two branches below). Because a record is read soon after it is written,
   // the records live in rings per run (i_side_layout.hpp, j_side_layout.hpp), laid out again
@@ -524,13 +524,9 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
   // records stay at their slots for contact_report, so it runs without the halo.
   const bool record = record_contacts_ && !drift_next;
   const bool multi_run = !record && threads_ > 1 && blocks > 1;
-  const bool measured = halo_mode_ == ChoiceMode::measured || halo_mode_ == ChoiceMode::compared;
+  const bool measured = halo_mode_ == HaloMode::measured || halo_mode_ == HaloMode::compared;
   const bool halo =
-      multi_run && (halo_mode_ == ChoiceMode::always || (measured && halo_choice_.next()));
-  const bool stream_measured =
-      stream_mode_ == ChoiceMode::measured || stream_mode_ == ChoiceMode::compared;
-  const bool streamed =
-      stream_mode_ == ChoiceMode::always || (stream_measured && stream_choice_.next());
+      multi_run && (halo_mode_ == HaloMode::always || (measured && halo_choice_.next()));
   // The halo adds work to the runs next to a boundary, so the two ways balance their runs apart:
   // each keeps its own schedule, and a measurement compares them each balanced.
   BlockSchedule& schedule = halo ? halo_schedule_ : force_schedule_;
@@ -603,7 +599,7 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
                    Index(-1)};
   };
   if (!pair_tables_) pair_args.pair_code = nullptr;
-  const PairPass pair_pass = pair_pass_for<Model>(isa_, pair_args.pair_code != nullptr, streamed);
+  const PairPass pair_pass = pair_pass_for<Model>(isa_, pair_args.pair_code != nullptr);
   const WallPass wall_pass = wall_pass_for<Model>(isa_);
   static_assert(WallBatch::kBeads == kBeadBlock, "a wall batch holds one block's contacts");
   WallLawArgs wall_args[2];
@@ -923,27 +919,17 @@ void Stepper::compute_forces(bool second_half_kick, bool drift_next, Real histor
         const auto [run, b] = waiting[q];
         update_block(b, drift, j_records(run, b));
       });
-    // Timed from before the lay-out and the halo's plan, which the halo makes more costly. The
-    // two choices take turns, the halo's first: the prefetches' choice measures only while the
-    // halo's holds, and a held halo does not count its passes towards its next measurement
-    // while the other measures, so neither's alternation shows in the other's times.
-    const double seconds = seconds_since(layout_start);
-    const bool halo_chooses = multi_run && measured, halo_held = halo_choice_.holding();
-    const bool stream_held = stream_choice_.holding();
     if (multi_run) {
       ++timers_.multi_run_passes;
       if (halo) ++timers_.halo_passes;
-      if (halo_chooses && !(stream_measured && !stream_held && halo_held))
-        halo_choice_.record(seconds);
+      // From before the lay-out and the halo's plan, which the halo makes more costly.
+      if (measured) halo_choice_.record(seconds_since(layout_start));
     }
-    if (streamed) ++timers_.streamed_passes;
-    if (stream_measured && (!halo_chooses || halo_held)) stream_choice_.record(seconds);
     if (pass_trace_) {
       ForcePassTime& t = pass_trace_->emplace_back();
       t.seconds = seconds_since(layout_start);
       t.laid_out = timers_.layouts + timers_.halo_plans != plans_before;
       t.halo = halo;
-      t.streamed = streamed;
       // One thread runs the whole pass as run 0.
       const std::size_t runs = split.size() - 1;
       for (std::size_t r = 0; r < runs; ++r) {

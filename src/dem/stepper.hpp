@@ -9,13 +9,13 @@
 #include <vector>
 
 #include "dem/block_schedule.hpp"
+#include "dem/halo_choice.hpp"
 #include "dem/halo_plan.hpp"
 #include "dem/i_side_layout.hpp"
 #include "dem/integrate/row.hpp"
 #include "dem/j_side_layout.hpp"
 #include "dem/layout_cache.hpp"
 #include "dem/material.hpp"
-#include "dem/measured_choice.hpp"
 #include "dem/observe/contact_record.hpp"
 #include "dem/observe/run_observer.hpp"
 #include "dem/run_team.hpp"
@@ -37,8 +37,6 @@ struct StepperTimers {
   double halo_thread = 0, ghost_thread = 0;
   /// Force passes of several thread runs, and those of them with the halo.
   std::int64_t multi_run_passes = 0, halo_passes = 0;
-  /// Force passes whose pair pass prefetched the thin list's arrays (pair_kernel_lanes.hpp).
-  std::int64_t streamed_passes = 0;
   std::int64_t candidate_rebuilds = 0;
   /// Passes that measured the displacements since the candidates' build (when the steps summed
   /// since then reached a rebuild's threshold).
@@ -59,7 +57,6 @@ struct ForcePassTime {
   double seconds = 0;     ///< the whole pass
   bool laid_out = false;  ///< its records were laid out anew (or its halo planned)
   bool halo = false;      ///< it used the halo (halo_plan.hpp)
-  bool streamed = false;  ///< its pair pass prefetched the thin list's arrays
   /// Per thread run: when it began and ended.
   std::vector<double> run_start, run_end;
 };
@@ -119,22 +116,13 @@ class Stepper {
   bool pair_tables() const { return pair_tables_; }
   /// Whether a force pass of several thread runs exchanges ghost records and evaluates the
   /// candidates across runs twice (halo_plan.hpp): by default where measured faster
-  /// (measured_choice.hpp). Results do not depend on it.
-  void set_halo_mode(ChoiceMode mode) {
+  /// (halo_choice.hpp). Results do not depend on it.
+  void set_halo_mode(HaloMode mode) {
     halo_mode_ = mode;
-    halo_choice_ = MeasuredChoice(mode == ChoiceMode::compared);
+    halo_choice_ = HaloChoice(mode == HaloMode::compared);
   }
-  ChoiceMode halo_mode() const { return halo_mode_; }
-  /// Whether the pair pass prefetches the thin list's arrays ahead of it (pair_kernel_lanes.hpp):
-  /// by default where measured faster. It measures only while the halo's choice holds, so that
-  /// the two never alternate at once. Results do not depend on it.
-  void set_stream_prefetch_mode(ChoiceMode mode) {
-    stream_mode_ = mode;
-    stream_choice_ = MeasuredChoice(mode == ChoiceMode::compared);
-  }
-  ChoiceMode stream_prefetch_mode() const { return stream_mode_; }
-  const MeasuredChoice& stream_choice() const { return stream_choice_; }
-  const MeasuredChoice& halo_choice() const { return halo_choice_; }
+  HaloMode halo_mode() const { return halo_mode_; }
+  const HaloChoice& halo_choice() const { return halo_choice_; }
   /// The halo of the last multi-run force pass (for tests and benchmarks).
   const HaloPlan& halo_plan() const { return halo_; }
   /// The layouts of the last force pass (for tests and benchmarks).
@@ -201,10 +189,8 @@ class Stepper {
   /// Keeps the current lay-out (and halo plan) in layout_cache_, then takes the one for
   /// `split` from it, or lays it out anew.
   void switch_layout(const std::vector<std::size_t>& split);
-  ChoiceMode halo_mode_ = ChoiceMode::measured;
-  MeasuredChoice halo_choice_;
-  ChoiceMode stream_mode_ = ChoiceMode::measured;
-  MeasuredChoice stream_choice_;
+  HaloMode halo_mode_ = HaloMode::measured;
+  HaloChoice halo_choice_;
   /// Per thread run, whether its ghost records hold this pass's beads: the pass whose export a
   /// thread took on (claimed) and the one whose export is complete (done). Any run may export
   /// another's beads if that run has not begun, so no run ever waits on one that is not running.

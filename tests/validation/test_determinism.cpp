@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -145,7 +144,7 @@ TEST(Determinism, ResultRingsGiveTheBytesOfSlots) {
 // threads on 2 cores it also runs a pass whose runs take turns on one thread, and which must
 // not wait on each other.
 TEST(Determinism, HaloGivesTheBytesOfRunsReadingEachOther) {
-  for (const dem::ChoiceMode mode : {dem::ChoiceMode::always, dem::ChoiceMode::never}) {
+  for (const dem::HaloMode mode : {dem::HaloMode::always, dem::HaloMode::never}) {
     SCOPED_TRACE(int(mode));
     expect_bytes_of_the_default(
         [&](dem::Stepper& other) { other.set_halo_mode(mode); },
@@ -155,56 +154,13 @@ TEST(Determinism, HaloGivesTheBytesOfRunsReadingEachOther) {
           // As built, the stepper measured both ways, switching between them.
           EXPECT_GT(a.halo_passes, 0);
           EXPECT_LT(a.halo_passes, a.multi_run_passes);
-          EXPECT_EQ(o.halo_passes, mode == dem::ChoiceMode::always ? o.multi_run_passes : 0);
-          if (mode == dem::ChoiceMode::always) {
+          EXPECT_EQ(o.halo_passes, mode == dem::HaloMode::always ? o.multi_run_passes : 0);
+          if (mode == dem::HaloMode::always) {
             EXPECT_GT(other.halo_plan().evaluated_twice, 0u);
             EXPECT_GT(other.halo_plan().ghosts, 0u);
           }
         });
   }
-}
-
-// The pair pass that prefetches the thin list's arrays changes speed only. As built, the
-// stepper measured both ways; at 3 threads only after the halo's choice, not at once with it.
-TEST(Determinism, StreamPrefetchGivesTheBytesOfNone) {
-  for (const dem::ChoiceMode mode : {dem::ChoiceMode::always, dem::ChoiceMode::never}) {
-    SCOPED_TRACE(int(mode));
-    expect_bytes_of_the_default(
-        [&](dem::Stepper& other) { other.set_stream_prefetch_mode(mode); },
-        [&](const dem::Stepper& as_built, const dem::Stepper& other) {
-          const dem::StepperTimers &a = as_built.timers(), &o = other.timers();
-          EXPECT_GT(a.streamed_passes, 0);
-          EXPECT_LT(a.streamed_passes, 1500);
-          // Every step's pass and the run's first evaluation of the forces.
-          EXPECT_EQ(o.streamed_passes, mode == dem::ChoiceMode::always ? 1501 : 0);
-        });
-  }
-}
-
-// The two measured choices take turns: while the halo's settles and measures, every pass
-// prefetches the same way, and the halo keeps its way while the prefetches' choice settles.
-TEST(Determinism, TheHaloAndThePrefetchesAreNotMeasuredAtOnce) {
-  std::vector<dem::ForcePassTime> trace;
-  dem::DemState state = dense_scene();
-  dem::Stepper stepper(state, 3);
-  stepper.set_pass_trace(&trace);
-  stepper.run(1500);
-  const std::int64_t halo_measured =
-      2 * dem::MeasuredChoice::kSettle +
-      dem::MeasuredChoice::kStretch * dem::MeasuredChoice::kStretches;
-  ASSERT_GE(std::int64_t(trace.size()), halo_measured + 2 * dem::MeasuredChoice::kSettle);
-  bool halo_seen[2] = {false, false};
-  for (std::int64_t k = 0; k < halo_measured; ++k) {
-    EXPECT_EQ(trace[std::size_t(k)].streamed, trace[0].streamed) << k;
-    halo_seen[trace[std::size_t(k)].halo] = true;
-  }
-  EXPECT_TRUE(halo_seen[0] && halo_seen[1]);
-  bool streamed_seen[2] = {false, false};
-  for (std::int64_t k = halo_measured; k < halo_measured + 2 * dem::MeasuredChoice::kSettle; ++k) {
-    EXPECT_EQ(trace[std::size_t(k)].halo, trace[std::size_t(halo_measured)].halo) << k;
-    streamed_seen[trace[std::size_t(k)].streamed] = true;
-  }
-  EXPECT_TRUE(streamed_seen[0] && streamed_seen[1]);
 }
 
 // A trace of the force passes (bench run --pass-times) only watches: every step's pass is in it,

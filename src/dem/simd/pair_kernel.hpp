@@ -100,44 +100,41 @@ inline PairKernelArgs pair_kernel_args(const ContactConstants& c, Real dt, Real 
 using PairPass = bool (*)(const PairKernelArgs&, std::size_t, std::size_t);
 
 /// Candidates [begin, end) one at a time (pair_kernel_lanes.hpp over lanes_scalar.hpp).
-template <class Model, bool Coded = false, bool Streamed = false>
+template <class Model, bool Coded = false>
 bool pair_range_scalar(const PairKernelArgs& a, std::size_t begin, std::size_t end) {
-  return pair_lanes<ScalarLanes, Model, Coded, Streamed>(a, begin, end);
+  return pair_lanes<ScalarLanes, Model, Coded>(a, begin, end);
 }
 
 #ifdef __AVX2__
 /// Four candidates per step (pair_kernel_lanes.hpp over lanes_avx2.hpp).
-template <class Model, bool Coded = false, bool Streamed = false>
+template <class Model, bool Coded = false>
 bool pair_range_avx2(const PairKernelArgs& a, std::size_t begin, std::size_t end) {
-  return pair_lanes<Avx2Lanes, Model, Coded, Streamed>(a, begin, end);
+  return pair_lanes<Avx2Lanes, Model, Coded>(a, begin, end);
 }
 #endif
 
-template <class Model, bool Coded, bool Streamed>
+template <class Model, bool Coded>
 PairPass pair_pass_of(PairKernelIsa isa) {
   switch (isa) {
     case PairKernelIsa::avx512:
-      return &pair_range_avx512<Model, Coded, Streamed>;
+      return &pair_range_avx512<Model, Coded>;
     case PairKernelIsa::avx2:
 #ifdef __AVX2__
-      return &pair_range_avx2<Model, Coded, Streamed>;
+      return &pair_range_avx2<Model, Coded>;
 #else
       [[fallthrough]];
 #endif
     case PairKernelIsa::scalar:
       break;
   }
-  return &pair_range_scalar<Model, Coded, Streamed>;
+  return &pair_range_scalar<Model, Coded>;
 }
 
 /// The pair pass of `isa` for Model (the stepper chooses it once per force evaluation); coded:
-/// the one that reads the constants through PairKernelArgs::pair_code; streamed: the one that
-/// prefetches the thin list's arrays (pair_kernel_lanes.hpp), with the same results.
+/// the one that reads the constants through PairKernelArgs::pair_code.
 template <class Model>
-PairPass pair_pass_for(PairKernelIsa isa, bool coded = false, bool streamed = false) {
-  if (streamed)
-    return coded ? pair_pass_of<Model, true, true>(isa) : pair_pass_of<Model, false, true>(isa);
-  return coded ? pair_pass_of<Model, true, false>(isa) : pair_pass_of<Model, false, false>(isa);
+PairPass pair_pass_for(PairKernelIsa isa, bool coded = false) {
+  return coded ? pair_pass_of<Model, true>(isa) : pair_pass_of<Model, false>(isa);
 }
 
 }  // namespace gs::dem

@@ -21,9 +21,9 @@ bool avx512_pair_kernel_built() {
   return true;
 }
 
-template <class Model, bool Coded, bool Streamed>
+template <class Model, bool Coded>
 bool pair_range_avx512(const PairKernelArgs& a, std::size_t begin, std::size_t end) {
-  return pair_lanes<Avx512Lanes, Model, Coded, Streamed>(a, begin, end);
+  return pair_lanes<Avx512Lanes, Model, Coded>(a, begin, end);
 }
 
 #else
@@ -34,22 +34,19 @@ bool avx512_pair_kernel_built() {
 
 // Never called (the stepper asks avx512_pair_kernel_built() first); defined so that the
 // dispatch links in every build.
-template <class Model, bool Coded, bool Streamed>
+template <class Model, bool Coded>
 bool pair_range_avx512(const PairKernelArgs&, std::size_t, std::size_t) {
   return false;
 }
 
 #endif
 
-// The 32 passes of ModelVariant x {per-candidate constants, Coded} x {Streamed or not}.
-#define GS_AVX512_PASS(friction, damping, rolling, coded, streamed)                           \
-  template bool pair_range_avx512<ContactModel<friction, damping, rolling>, coded, streamed>( \
+// The sixteen passes of ModelVariant x {per-candidate constants, Coded}.
+#define GS_AVX512_PASSES(friction, damping, rolling)                                \
+  template bool pair_range_avx512<ContactModel<friction, damping, rolling>, false>( \
+      const PairKernelArgs&, std::size_t, std::size_t);                             \
+  template bool pair_range_avx512<ContactModel<friction, damping, rolling>, true>(  \
       const PairKernelArgs&, std::size_t, std::size_t);
-#define GS_AVX512_PASSES(friction, damping, rolling)       \
-  GS_AVX512_PASS(friction, damping, rolling, false, false) \
-  GS_AVX512_PASS(friction, damping, rolling, true, false)  \
-  GS_AVX512_PASS(friction, damping, rolling, false, true)  \
-  GS_AVX512_PASS(friction, damping, rolling, true, true)
 GS_AVX512_PASSES(true, true, true)
 GS_AVX512_PASSES(true, true, false)
 GS_AVX512_PASSES(true, false, true)
@@ -59,6 +56,5 @@ GS_AVX512_PASSES(false, true, false)
 GS_AVX512_PASSES(false, false, true)
 GS_AVX512_PASSES(false, false, false)
 #undef GS_AVX512_PASSES
-#undef GS_AVX512_PASS
 
 }  // namespace gs::dem

@@ -14,8 +14,8 @@ bool avx512_pair_kernel_built();
 
 /// Candidates [begin, end), eight at a time (multiples of CandidateLanes::kLanes). Defined for
 /// the eight ContactModel specialisations of ModelVariant, each with the constants per candidate
-/// and Coded (PairKernelArgs::pair_code), each Streamed (pair_kernel_lanes.hpp) or not.
-template <class Model, bool Coded = false, bool Streamed = false>
+/// and Coded (PairKernelArgs::pair_code).
+template <class Model, bool Coded = false>
 bool pair_range_avx512(const PairKernelArgs& a, std::size_t begin, std::size_t end);
 
 }  // namespace gs::dem

@@ -8,63 +8,17 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <type_traits>
 
 #include "dem/contact/contact_law.hpp"
 #include "dem/simd/pair_kernel_args.hpp"
 
 namespace gs::dem {
 
-/// How far ahead of the lane group at t the streamed pass fetches the thin list's arrays, in
-/// candidates (a multiple of every width). 128, 256 and 512 measured alike at 65,600 beads.
-inline constexpr std::size_t kStreamAhead = 256;
-
-/// Prefetches the thin list's arrays kStreamAhead candidates after the lane group at t, once per
-/// 64 bytes of each array: the group that reaches an index that is a multiple of an array's
-/// elements per 64 bytes issues it. An array's prefetches are then 64 bytes apart, so each of
-/// its lines is fetched, aligned or not. A prefetch never faults, so those past an array's end
-/// are issued from integer addresses.
-template <class L, class Model, bool Coded>
-[[gnu::always_inline]] inline void prefetch_streams(const PairKernelArgs& a, std::size_t t) {
-  constexpr std::size_t kLine = 64;  // [bytes]
-  const std::size_t u = t + kStreamAhead;
-  const auto ahead = [&](const auto* array) {
-    using T = std::remove_cv_t<std::remove_pointer_t<decltype(array)>>;
-    if (u % (kLine / sizeof(T)) < L::width)
-      L::prefetch(
-          reinterpret_cast<const void*>(reinterpret_cast<std::uintptr_t>(array) + u * sizeof(T)));
-  };
-  if constexpr (Model::has_friction) {
-    ahead(a.xi_x);
-    ahead(a.xi_y);
-    ahead(a.xi_z);
-  }
-  ahead(a.i);
-  ahead(a.j);
-  ahead(a.j_slot);
-  ahead(a.image_x);
-  ahead(a.image_z);
-  if constexpr (Coded) {
-    ahead(a.pair_code);
-  } else {
-    ahead(a.radius_sum);
-    ahead(a.normal);
-    if constexpr (Model::has_damping) ahead(a.damping);
-    if constexpr (Model::has_rolling) ahead(a.rolling_lever);
-  }
-  ahead(a.status);
-}
-
 /// Candidates [begin, end), L::width at a time (begin and end multiples of it, end at most the
 /// padded size). Returns true if a touching overlap exceeds a.overlap_limit times the smaller
 /// radius. Same results and fault rule as pair_range_scalar (pair_kernel.hpp). Coded: the
-/// contact constants come from a.pair_table through a.pair_code (the same doubles). Streamed:
-/// the thin list's arrays are prefetched kStreamAhead candidates ahead (prefetch_streams), the
-/// same results. Measured at 65,600 beads (14.6 MB of pass data) on a host whose other tenants
-/// take the L3, so that the data comes from memory: 1.2-1.5 times the speed; with the L3 to
-/// itself about the same, and with the data in the L2 (4,100 beads) about 5 % slower. The
-/// stepper takes it where measured faster (measured_choice.hpp).
-template <class L, class Model, bool Coded, bool Streamed = false>
+/// contact constants come from a.pair_table through a.pair_code (the same doubles).
+template <class L, class Model, bool Coded>
 [[gnu::always_inline]] inline bool pair_lanes(const PairKernelArgs& a, std::size_t begin,
                                               std::size_t end) {
   using V = typename L::V;
@@ -95,7 +49,6 @@ template <class L, class Model, bool Coded, bool Streamed = false>
         L::prefetch(reinterpret_cast<const char*>(bead) + sizeof(PairBead) - 1);
       }
     }
-    if constexpr (Streamed) prefetch_streams<L, Model, Coded>(a, t);
     V3 x_i, x_j;
     V r_i, r_j;
     L::load_rows(row_i, 0, x_i.x, x_i.y, x_i.z, r_i);

@@ -277,23 +277,6 @@ TEST_F(CliInputs, BenchRunComparesTheHaloWithTheRunsReadingEachOther) {
                  {"--halo", "sometimes", "measured"});
 }
 
-TEST_F(CliInputs, BenchRunComparesTheStreamPrefetchWithNone) {
-  const std::string scene = std::string(GS_SOURCE_DIR) + "/data/bench/packed_4100.json";
-  const Outcome o = run_cli({"bench", "run", "--scene", scene, "--steps", "150", "--warmup", "0",
-                             "--stream-prefetch", "compared"},
-                            dir_);
-  ASSERT_EQ(o.status, 0) << o.output;
-  const std::size_t at = o.output.find("stream_prefetch_speedup=");
-  ASSERT_NE(at, std::string::npos) << o.output;
-  EXPECT_GT(std::stod(o.output.substr(at + 24)), 0.0) << o.output;
-  // Alternated stretches of 12 passes from the first: half of the 150 passes, rounded to them.
-  EXPECT_NE(o.output.find("stream prefetch (compared): in 78 of 150 force passes"),
-            std::string::npos)
-      << o.output;
-  expect_refused({"bench", "run", "--scene", scene, "--stream-prefetch", "often"},
-                 {"--stream-prefetch", "often", "measured"});
-}
-
 TEST_F(CliInputs, BenchRunWritesEveryTimedForcePass) {
   const std::string scene = std::string(GS_SOURCE_DIR) + "/data/bench/packed_4100.json";
   const std::string csv = dir_ + "/passes.csv";
@@ -305,13 +288,12 @@ TEST_F(CliInputs, BenchRunWritesEveryTimedForcePass) {
   std::ifstream in(csv);
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
-  EXPECT_EQ(line,
-            "pass,pass_s,laid_out,halo,streamed,run0_start_s,run0_end_s,run1_start_s,run1_end_s");
+  EXPECT_EQ(line, "pass,pass_s,laid_out,halo,run0_start_s,run0_end_s,run1_start_s,run1_end_s");
   std::size_t rows = 0;
   while (std::getline(in, line)) {
     ++rows;
-    // pass, its time, three flags and each run's start and end: both runs ran.
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 8) << line;
+    // pass, its time, two flags and each run's start and end: both runs ran.
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 7) << line;
     EXPECT_EQ(line.find(",,"), std::string::npos) << line;
   }
   EXPECT_EQ(rows, 40u);  // one force pass per timed step

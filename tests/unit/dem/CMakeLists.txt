@@ -2,7 +2,7 @@
 grainsweep_add_test(NAME test_dem LABEL unit LIBS grainsweep_dem SOURCES
   test_block_schedule.cpp
   test_contact_kernels.cpp
-  test_measured_choice.cpp
+  test_halo_choice.cpp
   test_halo_plan.cpp
   test_layout_cache.cpp
   test_result_layout.cpp

@@ -8,8 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <string>
-#include <utility>
 #include <vector>
 
 #include "contact_models.hpp"
@@ -236,40 +234,6 @@ TYPED_TEST(PairKernel, CodedConstantsGiveTheBitsOfPerCandidateOnes) {
     EXPECT_TRUE(same_bytes(coded.status, per_candidate.status));
     EXPECT_TRUE(same_bytes(coded.i_side, per_candidate.i_side));
     EXPECT_TRUE(same_bytes(coded.j_side, per_candidate.j_side));
-  }
-}
-
-// The passes that prefetch the thin list's arrays ahead give the bits of those that do not, in
-// every pass, with the constants coded or per candidate, also over a part of the list whose
-// prefetches reach past its arrays' end.
-TYPED_TEST(PairKernel, StreamedPassesGiveTheBitsOfUnstreamedOnes) {
-  using Model = TypeParam;
-  const ContactConstants c = make_contact_constants(Material{});
-  Scene scene = make_scene(c, 1003, 41, 3);
-  code_pair_constants(scene.lanes, scene.count);
-  ASSERT_TRUE(scene.lanes.coded);
-  const std::vector<PairBead> beads = pack(scene);
-  for (PairKernelIsa isa : {PairKernelIsa::scalar, PairKernelIsa::avx2, PairKernelIsa::avx512}) {
-    if (!isa_available(isa)) continue;
-    for (bool coded : {true, false}) {
-      SCOPED_TRACE(std::string(isa_name(isa)) + (coded ? " coded" : " per candidate"));
-      CandidateLanes streamed = scene.lanes, plain = scene.lanes;
-      PairKernelArgs streamed_args = pair_kernel_args(c, 1e-7, 0.5, beads.data(), streamed);
-      PairKernelArgs plain_args = pair_kernel_args(c, 1e-7, 0.5, beads.data(), plain);
-      if (!coded) streamed_args.pair_code = plain_args.pair_code = nullptr;
-      const std::size_t tail = plain.padded_size() - 2 * CandidateLanes::kLanes;
-      for (auto [begin, end] : {std::pair<std::size_t, std::size_t>{0, tail},
-                                std::pair<std::size_t, std::size_t>{tail, plain.padded_size()}}) {
-        EXPECT_FALSE(pair_pass_for<Model>(isa, coded, true)(streamed_args, begin, end));
-        EXPECT_FALSE(pair_pass_for<Model>(isa, coded, false)(plain_args, begin, end));
-      }
-      EXPECT_TRUE(same_bytes(streamed.xi_x, plain.xi_x));
-      EXPECT_TRUE(same_bytes(streamed.xi_y, plain.xi_y));
-      EXPECT_TRUE(same_bytes(streamed.xi_z, plain.xi_z));
-      EXPECT_TRUE(same_bytes(streamed.status, plain.status));
-      EXPECT_TRUE(same_bytes(streamed.i_side, plain.i_side));
-      EXPECT_TRUE(same_bytes(streamed.j_side, plain.j_side));
-    }
   }
 }
 
