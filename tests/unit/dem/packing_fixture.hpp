@@ -8,6 +8,14 @@
 
 namespace gs::dem::testing {
 
+/// Scales bead k's radius by `factor` at the same density: its mass and inertia follow.
+inline void scale_bead(Particles& p, std::size_t k, Real factor) {
+  p.radius[k] *= factor;
+  p.mass[k] *= factor * factor * factor;
+  p.inv_mass[k] = 1 / p.mass[k];
+  p.inv_inertia[k] = 1 / (0.4 * p.mass[k] * p.radius[k] * p.radius[k]);
+}
+
 /// 150 beads inserted at random in a 4 x 4 mm cell, then grown by 4 % so that many touch each
 /// other and the walls, across the periodic boundaries too; random spins make the tangential and
 /// rolling terms act.
@@ -25,10 +33,7 @@ inline DemState overlapping_packing() {
   Particles& p = s.particles;
   const CounterRng rng(3, 1);
   for (std::size_t k = 0; k < p.size(); ++k) {
-    p.radius[k] *= 1.04;
-    p.mass[k] *= 1.04 * 1.04 * 1.04;
-    p.inv_mass[k] = 1 / p.mass[k];
-    p.inv_inertia[k] = 1 / (0.4 * p.mass[k] * p.radius[k] * p.radius[k]);
+    scale_bead(p, k, 1.04);
     p.velocity[k] = 1e-3 * Vec3(rng.uniform(3 * k) - 0.5, rng.uniform(3 * k + 1) - 0.5,
                                 rng.uniform(3 * k + 2) - 0.5);
     p.angular_velocity[k] = 10 * Vec3(rng.uniform(3 * k + 1000) - 0.5, 0, 0);

@@ -12,6 +12,7 @@ namespace gs::dem {
 namespace {
 
 using testing::overlapping_packing;
+using testing::scale_bead;
 
 /// One bead alone between the walls, coasting along x at a speed that takes it `steps_per_half`
 /// steps to move half the contact margin (no air damping: its speed stays exactly the same).
@@ -60,10 +61,7 @@ DemState moving_packing(double speed) {
   DemState s = overlapping_packing();
   Particles& p = s.particles;
   for (std::size_t k = 0; k < p.size(); ++k) {
-    p.radius[k] /= 1.035;
-    p.mass[k] /= 1.035 * 1.035 * 1.035;
-    p.inv_mass[k] = 1 / p.mass[k];
-    p.inv_inertia[k] = 1 / (0.4 * p.mass[k] * p.radius[k] * p.radius[k]);
+    scale_bead(p, k, 1 / 1.035);
     p.velocity[k] *= speed / 0.5e-3;
   }
   return s;
